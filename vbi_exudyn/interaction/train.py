@@ -42,6 +42,8 @@ __all__ = [
     "simulate_wheelset",
     "oscillation_wavelength",
     "Gust",
+    "TrainSystem",
+    "build_train_system",
     "simulate_train",
     "paper_scenario",
     "train_summary",
@@ -327,7 +329,34 @@ def _irregularity(length_m: float, seed: int, klass: str, x0: float, fade_from_m
                                                           "fade_from_m": fade_from_m})
 
 
-def simulate_train(
+@dataclass
+class TrainSystem:
+    """An assembled (not yet solved) train system: the Exudyn items and what the outputs need.
+
+    Built by :func:`build_train_system`; :func:`simulate_train` solves it, the stability
+    analysis (:mod:`~vbi_exudyn.interaction.stability`) linearises it.
+    """
+
+    vehicle: Any
+    system_container: Any
+    mbs: Any
+    train: Any
+    contacts: WheelRailContacts
+    sensors: dict
+    time_s: np.ndarray
+    modal: Any
+    length_m: float
+    bridge_node: int | None
+    law: Any
+    params: WheelRailParameters
+    constraint: str
+    y_irr_m: np.ndarray
+    speed_m_s: float
+    settings: Any
+    build_wall_s: float
+
+
+def build_train_system(
     vehicle: Any = "manchester_coach",
     *,
     n_coaches: int = 1,
@@ -341,55 +370,15 @@ def simulate_train(
     f_max_hz: float = 30.0,
     irregularity: dict[str, Any] | None = None,
     spectral_radius: float = 0.8,
-    deck_points: int = 105,
     contact_law: Any = None,
     tangential: str | None = None,
     constraint: str | None = None,
-) -> Any:
-    """A train of ``n_coaches`` coaches at constant speed on rigid track or over a bridge.
+) -> TrainSystem:
+    """Build and assemble the Exudyn system of :func:`simulate_train` without solving it.
 
-    Parameters
-    ----------
-    vehicle : str or RailVehicle
-        Model name or object.
-    n_coaches : int
-        Coaches in a row (front first), coupled car body to car body.
-    bridge : str or None
-        Bridge model (modal body, modes up to ``f_max_hz``) or None for rigid track.
-    speed_m_s : float
-        Forward speed [m/s].
-    end_time_s, time_step_s : float
-        Duration and fixed step [s].
-    start_x_m : float
-        Position [m] of the front wheelset at t = 0 (x = 0: first bridge support).
-    gust : Gust, optional
-        Lateral force on a car body.
-    initial_lateral_m : float
-        Initial lateral offset [m] of every wheelset (on the constraint), the bodies centred.
-    irregularity : dict, optional
-        ``{"vertical": (seed, iso_class), "lateral": (seed, iso_class)}``: seeded track
-        irregularities from :func:`vbi_exudyn.road.generate_profile` (ISO 8608 class letters).
-    spectral_radius : float
-        Generalized-alpha rho_inf (0.8 with the tabulated constraints).
-    deck_points : int
-        Points along the deck at which deflection and acceleration are evaluated.
-    contact_law : ConicalLaw or TableLaw, optional
-        Wheel-rail constraint law instead of the vehicle's track table (e.g. an
-        equivalent-conicity cone for a linearised stability analysis).
-    tangential : {"fastsim", "linear"}, optional
-        Tangential contact model instead of the vehicle file's choice.
-    constraint : {"penalty", "unilateral"}, optional
-        Normal contact form instead of the vehicle file's ``[contact] constraint``: the
-        bilateral z(y), theta(y) penalty, or one one-sided penalty per wheel (a wheel can lift;
-        see :mod:`~vbi_exudyn.interaction.wheel_rail`).
-
-    Returns
-    -------
-    xarray.Dataset
-        See :func:`_results`; ``attrs`` hold the run statistics.
+    The parameters are those of :func:`simulate_train`; the result holds the assembled
+    ``mbs``, the contact object, the sensors and the simulation settings.
     """
-    import xarray as xr  # noqa: F401  (fail early if missing)
-
     from ..vehicles.rail_builder import build_train
     from ..vehicles.rail_vehicle import RailVehicle
 
@@ -522,6 +511,87 @@ def simulate_train(
                              force_scale_n=float(train.wheelset_static_load_n.sum()))
     settings.timeIntegration.newton.modifiedNewtonJacUpdatePerStep = True
     build_wall = time.perf_counter() - t_build
+    return TrainSystem(vehicle=veh, system_container=sc, mbs=mbs, train=train,
+                       contacts=contacts, sensors=sens, time_s=t, modal=modal, length_m=length,
+                       bridge_node=bridge_node, law=law, params=params, constraint=form,
+                       y_irr_m=yi, speed_m_s=v, settings=settings, build_wall_s=build_wall)
+
+
+def simulate_train(
+    vehicle: Any = "manchester_coach",
+    *,
+    n_coaches: int = 1,
+    bridge: str | None = "rail_32_40_32",
+    speed_m_s: float = PAPER_SPEED_M_S,
+    end_time_s: float = 3.0,
+    time_step_s: float = 1.0e-3,
+    start_x_m: float = -10.0,
+    gust: Gust | None = None,
+    initial_lateral_m: float = 0.0,
+    f_max_hz: float = 30.0,
+    irregularity: dict[str, Any] | None = None,
+    spectral_radius: float = 0.8,
+    deck_points: int = 105,
+    contact_law: Any = None,
+    tangential: str | None = None,
+    constraint: str | None = None,
+) -> Any:
+    """A train of ``n_coaches`` coaches at constant speed on rigid track or over a bridge.
+
+    Parameters
+    ----------
+    vehicle : str or RailVehicle
+        Model name or object.
+    n_coaches : int
+        Coaches in a row (front first), coupled car body to car body.
+    bridge : str or None
+        Bridge model (modal body, modes up to ``f_max_hz``) or None for rigid track.
+    speed_m_s : float
+        Forward speed [m/s].
+    end_time_s, time_step_s : float
+        Duration and fixed step [s].
+    start_x_m : float
+        Position [m] of the front wheelset at t = 0 (x = 0: first bridge support).
+    gust : Gust, optional
+        Lateral force on a car body.
+    initial_lateral_m : float
+        Initial lateral offset [m] of every wheelset (on the constraint), the bodies centred.
+    irregularity : dict, optional
+        ``{"vertical": (seed, iso_class), "lateral": (seed, iso_class)}``: seeded track
+        irregularities from :func:`vbi_exudyn.road.generate_profile` (ISO 8608 class letters).
+    spectral_radius : float
+        Generalized-alpha rho_inf (0.8 with the tabulated constraints).
+    deck_points : int
+        Points along the deck at which deflection and acceleration are evaluated.
+    contact_law : ConicalLaw or TableLaw, optional
+        Wheel-rail constraint law instead of the vehicle's track table (e.g. an
+        equivalent-conicity cone for a linearised stability analysis).
+    tangential : {"fastsim", "linear"}, optional
+        Tangential contact model instead of the vehicle file's choice.
+    constraint : {"penalty", "unilateral"}, optional
+        Normal contact form instead of the vehicle file's ``[contact] constraint``: the
+        bilateral z(y), theta(y) penalty, or one one-sided penalty per wheel (a wheel can lift;
+        see :mod:`~vbi_exudyn.interaction.wheel_rail`).
+
+    Returns
+    -------
+    xarray.Dataset
+        See :func:`_results`; ``attrs`` hold the run statistics.
+    """
+    import xarray as xr  # noqa: F401  (fail early if missing)
+
+    ts = build_train_system(vehicle, n_coaches=n_coaches, bridge=bridge, speed_m_s=speed_m_s,
+                            end_time_s=end_time_s, time_step_s=time_step_s,
+                            start_x_m=start_x_m, gust=gust,
+                            initial_lateral_m=initial_lateral_m, f_max_hz=f_max_hz,
+                            irregularity=irregularity, spectral_radius=spectral_radius,
+                            contact_law=contact_law, tangential=tangential,
+                            constraint=constraint)
+    veh, mbs, train, contacts, sens, t = (ts.vehicle, ts.mbs, ts.train, ts.contacts,
+                                          ts.sensors, ts.time_s)
+    modal, length, bridge_node = ts.modal, ts.length_m, ts.bridge_node
+    law, params, form, yi, v = ts.law, ts.params, ts.constraint, ts.y_irr_m, ts.speed_m_s
+    settings, build_wall = ts.settings, ts.build_wall_s
     stats = solve_dynamic(mbs, settings)
 
     def stored(key: Any) -> np.ndarray:
