@@ -127,7 +127,7 @@ def rail() -> None:
 
 
 def train() -> None:
-    vbi("train-cross", "--plot", str(OUT / "fig19_train.png"))
+    vbi("train-cross", "--compare", "unilateral", "--plot", str(OUT / "fig19_train.png"))
 
 
 FIGURES = {"bridge_modes": bridge_modes, "crossings": crossings, "studies": studies,

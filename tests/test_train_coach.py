@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from vbi_exudyn.cli import main
-from vbi_exudyn.errors import ModelFileError
+from vbi_exudyn.errors import InputError, ModelFileError
 from vbi_exudyn.interaction.train import Gust, paper_scenario, simulate_train, train_summary
 from vbi_exudyn.vehicles.rail_builder import BumpStops
 from vbi_exudyn.vehicles.rail_vehicle import RailVehicle
@@ -112,6 +112,11 @@ def test_paper_scenario_bump_stops_engage():
     assert s["n_steps"] == 3000
     assert 0.0 < s["max_deck_acceleration_m_s2"] < 3.5
     assert s["wheel_lift"] and s["derailment_risk"]
+    # the bilateral contact is valid until the first wheel would lift, after the gust's onset
+    assert s["valid_until_s"] == pytest.approx(s["wheel_lift_onset_s"])
+    assert ds.attrs["end_time_s"] > s["wheel_lift_onset_s"] > 0.6
+    assert not s["derailed"]
+    assert 0.0 < s["max_y_over_q_2m"] <= s["max_y_over_q"]
 
 
 @pytest.mark.slow
@@ -120,3 +125,47 @@ def test_three_coaches_run():
     assert ds.sizes["wheelset"] == 12
     assert ds.sizes["coach"] == 3
     assert np.isfinite(ds["carbody_lateral_m"].values).all()
+
+
+def test_sliding_y_over_q_is_the_2m_moving_mean():
+    """EN 14363 Y/Q over 2 m: against a moving mean by np.convolve on a synthetic record
+    (v = 50 m/s, h = 1 ms: 40 samples); a window holding an unloaded wheel gives NaN."""
+    import xarray as xr
+
+    from vbi_exudyn.interaction.train import y_over_q_sliding
+
+    rng = np.random.default_rng(3)
+    n = 400
+    t = np.arange(n) * 1e-3
+    q = 5.0e4 + 1.0e4 * rng.standard_normal((n, 2, 2))
+    y = 2.0e4 * rng.standard_normal((n, 2, 2))
+    q[300, 1, 0] = 100.0                        # an almost lifted wheel (< 10 % of 5e4 N)
+    ds = xr.Dataset({"wheel_load_q_n": (("time", "wheelset", "side"), q),
+                     "lateral_force_y_n": (("time", "wheelset", "side"), y)},
+                    coords={"time": t})
+    ds.attrs.update(speed_m_s=50.0, static_wheel_load_n=5.0e4)
+    got = y_over_q_sliding(ds)
+    assert got.attrs["window_samples"] == 40
+    ref = np.convolve(y[:, 0, 1] / q[:, 0, 1], np.ones(40) / 40.0, mode="valid")
+    np.testing.assert_allclose(got.values[39:, 0, 1], ref, rtol=1e-10)
+    assert np.isnan(got.values[:39]).all()
+    bad = got.values[:, 1, 0]
+    assert np.isnan(bad[300:340]).all() and np.isfinite(bad[299]) and np.isfinite(bad[340])
+    with pytest.raises(InputError, match="window_m"):
+        y_over_q_sliding(ds, window_m=-2.0)
+
+
+def test_cli_gust_options(capsys):
+    """--gust-force 0 reproduces --no-gust exactly (0.3 s on rigid track, each ~1 s);
+    bad values name the option and the unit."""
+    outs = []
+    for extra in (["--no-gust"], ["--gust-force", "0", "--gust-height", "2.0"]):
+        rc = main(["train-cross", "--bridge", "none", "--end-time", "0.3", "--json", *extra])
+        assert rc == 0
+        outs.append(json.loads(capsys.readouterr().out))
+    assert outs[0]["max_carbody_lateral_m"] == outs[1]["max_carbody_lateral_m"]
+    assert outs[0]["min_wheel_load_n"] == pytest.approx(outs[1]["min_wheel_load_n"], rel=1e-12)
+    for args, msg in ((["--gust-force", "-1"], "--gust-force must be >= 0 N"),
+                      (["--gust-height", "0"], "--gust-height must be > 0 m")):
+        assert main(["train-cross", "--end-time", "0.1", *args]) != 0
+        assert msg in capsys.readouterr().err

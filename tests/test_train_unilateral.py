@@ -217,19 +217,36 @@ def test_gust_lifts_windward_wheels_without_pulling():
     assert err < 0.02, err
 
 
-@pytest.mark.slow
-def test_paper_scenario_unilateral_no_negative_wheel_load():
-    """The paper's scenario with one-sided contact (h = 0.5 ms; at 1 ms Newton fails at
-    2.04 s, after the lifted wheelsets land outside the contact table): no wheel load below
-    zero, the windward wheels lift, the coach rolls further than with the bilateral
-    constraint (measured 0.208 rad against 0.178 rad) and the lateral momentum balance
-    still closes to 3 %."""
-    ds = paper_scenario(constraint="unilateral", time_step_s=5.0e-4)
+def test_paper_scenario_unilateral_lifts_and_derails():
+    """The paper's scenario with one-sided contact at the default 1 ms step (about 10 s): no
+    wheel load below zero, the windward wheels lift (measured 0.83 s in all), the lifted coach
+    lands and its wheelsets run past the flange tip: the run ends there (measured 1.877 s,
+    wheelset 2) with the results up to that step, and the lateral momentum balance of the
+    recorded part closes to 3 %."""
+    ds = paper_scenario(constraint="unilateral")
     s = train_summary(ds)
     q = ds["wheel_load_q_n"].values
-    assert s["n_steps"] == 6000
     assert q.min() >= -1e-9 * ds.attrs["static_wheel_load_n"]
     assert s["wheel_lift"] and s["wheel_lift_duration_s"] > 0.5
-    assert s["max_carbody_roll_rad"] > 0.19
-    err, _ = _lateral_momentum_error(ds)
+    assert s["derailed"] and s["derailment_risk"]
+    tder = s["derailment_time_s"]
+    assert 1.0 < tder < 3.0
+    # the run ended at the derailment: the last sample is past the table, the one before not
+    y = np.abs(ds["wheelset_lateral_m"].values)
+    lim = ds.attrs["table_half_range_m"]
+    assert ds["time"].values[-1] == pytest.approx(tder)
+    assert y[-1].max() > lim >= y[-2].max()
+    assert s["n_steps"] == round(tder / 1e-3)
+    assert s["valid_until_s"] == pytest.approx(tder)
+    err, _ = _lateral_momentum_error(ds.isel(time=slice(0, -1)))
     assert err < 0.03, err
+
+
+@pytest.mark.slow
+def test_paper_scenario_unilateral_converges_in_time_step():
+    """Halving the step (0.5 ms) moves the derailment by less than 2 ms and the wheel-lift
+    time by less than 10 ms (measured: 1.8775 against 1.877 s; 0.830 against 0.830 s)."""
+    a = train_summary(paper_scenario(constraint="unilateral"))
+    b = train_summary(paper_scenario(constraint="unilateral", time_step_s=5.0e-4))
+    assert abs(a["derailment_time_s"] - b["derailment_time_s"]) < 2e-3
+    assert abs(a["wheel_lift_duration_s"] - b["wheel_lift_duration_s"]) < 1e-2

@@ -33,10 +33,40 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="wheel-rail normal contact: bilateral penalty z(y), theta(y) "
                    "(the paper's) or one-sided per wheel (wheels may lift); default: the "
                    "vehicle file's [contact] constraint")
+    p.add_argument("--gust-force", type=float, default=None, metavar="N",
+                   help="gust force in N (default: the vehicle file's, 98.1 kN)")
+    p.add_argument("--gust-height", type=float, default=None, metavar="M",
+                   help="height of the gust's point above the rail in m (default: the "
+                   "vehicle file's, CG + 1.0 m = 2.8 m)")
+    p.add_argument("--compare", default=None, choices=("penalty", "unilateral"),
+                   metavar="CONSTRAINT",
+                   help="run the case a second time with this normal contact and overlay it in "
+                   "the plot (JSON: under \"compare\")")
     p.add_argument("--plot", metavar="FILE", default=None, help="write the Fig. 19 plot")
     p.add_argument("--out", metavar="FILE.nc", default=None, help="write the Dataset (NetCDF)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_train_cross)
+
+
+def _vehicle_with_gust(name: str, force_n: float | None, height_m: float | None):  # noqa: ANN202
+    """The rail vehicle with the gust's force [N] and height above the rail [m] replaced."""
+    from dataclasses import replace
+
+    from ..errors import InputError
+    from ..vehicles.rail_vehicle import RailVehicle
+
+    veh = RailVehicle.from_model(name)
+    gs = veh.gust
+    if force_n is not None:
+        if not force_n >= 0.0:
+            raise InputError(f"--gust-force must be >= 0 N, got {force_n!r}")
+        gs = replace(gs, force_n=float(force_n))
+    if height_m is not None:
+        if not height_m > 0.0:
+            raise InputError(f"--gust-height must be > 0 m above the rail, got {height_m!r}")
+        x, y, _ = gs.point_m
+        gs = replace(gs, point_m=(x, y, float(height_m) - veh.carbody.height_m))
+    return replace(veh, gust=gs)
 
 
 def _train_cross(args: argparse.Namespace) -> int:
@@ -47,16 +77,32 @@ def _train_cross(args: argparse.Namespace) -> int:
         raise InputError(f"--coaches must be at least 1, got {args.coaches}")
     bridge = None if str(args.bridge).lower() == "none" else args.bridge
     speed = PAPER_SPEED_M_S if args.speed_m_s is None else args.speed_m_s
+    veh = _vehicle_with_gust(args.train, args.gust_force, args.gust_height)
     t0 = time.perf_counter()
-    ds = paper_scenario(args.train, n_coaches=args.coaches, bridge=bridge, speed_m_s=speed,
+    ds = paper_scenario(veh, n_coaches=args.coaches, bridge=bridge, speed_m_s=speed,
                         gust=not args.no_gust, end_time_s=args.end_time,
                         time_step_s=args.time_step, constraint=args.constraint)
     summary = train_summary(ds)
     summary["total_wall_s"] = time.perf_counter() - t0
+    other = None
+    if args.compare:
+        other = paper_scenario(veh, n_coaches=args.coaches, bridge=bridge, speed_m_s=speed,
+                               gust=not args.no_gust, end_time_s=args.end_time,
+                               time_step_s=args.time_step, constraint=args.compare)
     if args.out:
         ds.to_netcdf(args.out, engine="scipy")
     if args.plot:
-        plot_fig19(ds, args.plot)
+        labels = None
+        if other is not None:
+            names = {"penalty": "bilateral z(y), theta(y) (paper)",
+                     "unilateral": "one-sided per wheel (wheels may lift)"}
+            labels = (names[summary["constraint"]], names[args.compare])
+        plot_fig19(ds, args.plot, compare=other, labels=labels)
+    if other is not None:
+        if args.json:
+            summary["compare"] = train_summary(other)
+        else:
+            print(f"compare ({args.compare}): " + json.dumps(train_summary(other)))
     if args.json:
         print(json.dumps(summary))
     else:

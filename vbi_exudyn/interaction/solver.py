@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import time
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import exudyn as exu
@@ -170,14 +171,22 @@ def make_settings(
     return s
 
 
-def solve_dynamic(mbs: exu.MainSystem, settings: exu.SimulationSettings) -> SolveStats:
+def solve_dynamic(mbs: exu.MainSystem, settings: exu.SimulationSettings,
+                  accept_stop: Callable[[], bool] | None = None) -> SolveStats:
     """Run ``SolveDynamic`` and check that it reached its end time.
+
+    Parameters
+    ----------
+    accept_stop : callable, optional
+        Called when the solve ended early without an exception (a pre-step user function
+        returned False); if it returns True the early end is accepted and the statistics
+        count the steps done (``reached_time_s`` < ``end_time_s``).
 
     Raises
     ------
     SolverError
         If Exudyn stops before ``settings.timeIntegration.endTime`` (with or
-        without raising), naming the time reached.
+        without raising) and the stop is not accepted, naming the time reached.
     """
     exu.config.printToConsole = False
     end = settings.timeIntegration.endTime
@@ -191,13 +200,16 @@ def solve_dynamic(mbs: exu.MainSystem, settings: exu.SimulationSettings) -> Solv
     wall = time.perf_counter() - t0
     solver = mbs.sys.get("dynamicSolver") if hasattr(mbs, "sys") else None
     reached = float(solver.it.currentTime) if solver is not None else float("nan")
-    if failed is not None or not (reached >= end - 1e-9 * max(1.0, end)):
+    early = not (reached >= end - 1e-9 * max(1.0, end))
+    accepted = failed is None and early and accept_stop is not None and bool(accept_stop())
+    if (failed is not None or early) and not accepted:
         msg = f"the time integration stopped at t = {reached:.6g} s of {end:.6g} s"
         if failed is not None:
             msg += f" ({type(failed).__name__}: {failed})"
         raise SolverError(msg) from failed
     stats = SolveStats(
-        n_steps=int(settings.timeIntegration.numberOfSteps),
+        n_steps=(int(round(reached / h)) if accepted
+                 else int(settings.timeIntegration.numberOfSteps)),
         time_step_s=h,
         end_time_s=end,
         reached_time_s=reached,

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import functools
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import exudyn as exu
@@ -47,6 +47,7 @@ __all__ = [
     "simulate_train",
     "paper_scenario",
     "train_summary",
+    "y_over_q_sliding",
     "plot_fig19",
     "PAPER_SPEED_M_S",
     "lateral_growth_rate",
@@ -354,6 +355,7 @@ class TrainSystem:
     speed_m_s: float
     settings: Any
     build_wall_s: float
+    derailment: dict = field(default_factory=dict)
 
 
 def build_train_system(
@@ -484,12 +486,28 @@ def build_train_system(
         mk = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=train.coaches[gust.coach].carbody_body,
                                                localPosition=list(map(float, gust.point_m))))
         gust_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
+    # derailment watch: a wheelset whose lateral shift relative to the rails leaves the
+    # contact table has run past the flange tip; the table (and the model) no longer
+    # describe the contact, so the run ends there (the results up to that step are kept)
+    y_limit = flange_data(law)["table_half_range_m"]
+    watch = {"derailed": False, "time_s": float("nan"), "wheelset": -1}
+    ws_nodes = list(train.wheelset_nodes)
+    coord_out = exu.OutputVariableType.Coordinates
 
-        def pre_step(mbs_, t_):  # noqa: ANN001  (t_ is the end of the step)
+    def pre_step(mbs_, t_):  # noqa: ANN001  (t_ is the end of the step)
+        if gust_load is not None:
             mbs_.SetLoadParameter(gust_load, "loadVector", [0.0, gust.value(t_), 0.0])
-            return True
+        if np.isfinite(y_limit):
+            # the state is that of the step just completed (t_ - h)
+            k = min(max(int(round(t_ / h)) - 1, 0), t.size - 1)
+            for i, n in enumerate(ws_nodes):
+                y_rel = mbs_.GetNodeOutput(n, coord_out)[1] - yi[k, i]
+                if abs(y_rel) > y_limit:
+                    watch.update(derailed=True, time_s=float(t[k]), wheelset=i)
+                    return False
+        return True
 
-        mbs.SetPreStepUserFunction(pre_step)
+    mbs.SetPreStepUserFunction(pre_step)
     out = exu.OutputVariableType
     sens: dict[Any, int] = {}
     body_nodes = [n for c in train.coaches for n in [c.carbody_node] + c.bogie_nodes
@@ -514,7 +532,8 @@ def build_train_system(
     return TrainSystem(vehicle=veh, system_container=sc, mbs=mbs, train=train,
                        contacts=contacts, sensors=sens, time_s=t, modal=modal, length_m=length,
                        bridge_node=bridge_node, law=law, params=params, constraint=form,
-                       y_irr_m=yi, speed_m_s=v, settings=settings, build_wall_s=build_wall)
+                       y_irr_m=yi, speed_m_s=v, settings=settings, build_wall_s=build_wall,
+                       derailment=watch)
 
 
 def simulate_train(
@@ -592,13 +611,19 @@ def simulate_train(
     modal, length, bridge_node = ts.modal, ts.length_m, ts.bridge_node
     law, params, form, yi, v = ts.law, ts.params, ts.constraint, ts.y_irr_m, ts.speed_m_s
     settings, build_wall = ts.settings, ts.build_wall_s
-    stats = solve_dynamic(mbs, settings)
+    stats = solve_dynamic(mbs, settings, accept_stop=lambda: ts.derailment["derailed"])
+    n_rec = t.size
+    if ts.derailment["derailed"]:
+        n_rec = int(round(ts.derailment["time_s"] / time_step_s)) + 1
+        t, yi = t[:n_rec], yi[:n_rec]
+        # the solver stopped in the pre-step of the next step: n_rec - 1 steps were done
+        stats = replace(stats, n_steps=n_rec - 1)
 
     def stored(key: Any) -> np.ndarray:
         d = np.asarray(mbs.GetSensorStoredData(sens[key]))
-        if d.shape[0] != t.size:
-            raise InputError(f"sensor recorded {d.shape[0]} samples for {t.size} steps")
-        return d[:, 1:]
+        if d.shape[0] < n_rec:
+            raise InputError(f"sensor recorded {d.shape[0]} samples for {n_rec} steps")
+        return d[:n_rec, 1:]
 
     rec = {k: stored(k) for k in sens}
     ds = _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, stats,
@@ -607,6 +632,9 @@ def simulate_train(
     nad = (nadal_limit(fl["flange_angle_rad"], params.friction)
            if np.isfinite(fl["flange_angle_rad"]) else float("nan"))
     y_rel = ds["wheelset_lateral_m"].values - yi
+    der = ts.derailment
+    ds.attrs.update(derailed=bool(der["derailed"]), derailment_time_s=float(der["time_s"]),
+                    derailed_wheelset=int(der["wheelset"]), end_time_s=float(end_time_s))
     ds.attrs.update(friction=params.friction, nadal_limit=nad, constraint=form, **fl,
                     static_wheel_load_n=float(0.5 * train.wheelset_static_load_n.mean()),
                     outside_contact_table=bool(np.abs(y_rel).max() > fl["table_half_range_m"]))
@@ -651,7 +679,7 @@ def _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, sta
         "wheelset_lateral_m": (("time", "wheelset"), qw[..., 1]),
         "wheelset_vertical_m": (("time", "wheelset"), qw[..., 2]),
         "wheelset_yaw_rad": (("time", "wheelset"), qw[..., 5]),
-        "wheelset_x_m": (("time", "wheelset"), contacts.schedule.x_m),
+        "wheelset_x_m": (("time", "wheelset"), contacts.schedule.x_m[:t.size]),
         "wheel_load_q_n": (("time", "wheelset", "side"), qload),
         "lateral_force_y_n": (("time", "wheelset", "side"), ylat),
         "normal_force_n": (("time", "wheelset", "side"), normal),
@@ -740,9 +768,14 @@ def train_summary(ds: Any) -> dict[str, Any]:
     (dQ/Q0; >= 1 means a lifting wheel, ``wheel_lift``: the bilateral z(y), theta(y)
     constraint then pulls the wheel down and the run is no longer physical; with the
     ``"unilateral"`` contact the wheel lifts, Q = 0), ``wheel_lift_duration_s`` (time during
-    which at least one wheel carries no load, Q <= 0) and ``constraint``,
-    ``outside_contact_table`` and ``derailment_risk`` (Y/Q above Nadal, a lifted wheel or a
-    wheelset off the table).
+    which at least one wheel carries no load, Q <= 0), ``wheel_lift_onset_s`` (the first such
+    time, NaN if none), ``max_y_over_q_2m`` (the largest 2 m sliding mean of
+    :func:`y_over_q_sliding`, the EN 14363 flange-climb measure), ``derailed`` and
+    ``derailment_time_s`` (a wheelset left the contact table: the run ended there),
+    ``valid_until_s`` (until when the model describes the run: for the bilateral
+    ``"penalty"`` contact the lift onset, for both forms the derailment), ``constraint``,
+    ``outside_contact_table`` and ``derailment_risk`` (2 m Y/Q above Nadal, a lifted wheel,
+    a wheelset off the table).
     """
     t = ds["time"].values
     yw = ds["wheelset_lateral_m"].values
@@ -778,10 +811,24 @@ def train_summary(ds: Any) -> dict[str, Any]:
     out["wheel_lift"] = bool(q.min() <= 0.0)
     lifted = (q <= 0.0).reshape(q.shape[0], -1).any(axis=1)
     out["wheel_lift_duration_s"] = float(lifted.sum() * (t[1] - t[0])) if t.size > 1 else 0.0
+    out["wheel_lift_onset_s"] = float(t[np.argmax(lifted)]) if lifted.any() else float("nan")
+    yq2 = y_over_q_sliding(ds).values if t.size > 1 else np.full(1, np.nan)
+    out["max_y_over_q_2m"] = (float(np.nanmax(np.abs(yq2))) if np.isfinite(yq2).any()
+                              else float("nan"))
+    out["derailed"] = bool(ds.attrs.get("derailed", False))
+    out["derailment_time_s"] = float(ds.attrs.get("derailment_time_s", float("nan")))
+    out["end_time_s"] = float(ds.attrs.get("end_time_s", t[-1]))
     out["constraint"] = str(ds.attrs.get("constraint", "penalty"))
+    # until when the model describes the run: the bilateral contact until a wheel would lift,
+    # either form until a wheelset leaves the contact table (derailment)
+    valid = out["end_time_s"] if not out["derailed"] else out["derailment_time_s"]
+    if out["constraint"] == "penalty" and lifted.any():
+        valid = min(valid, out["wheel_lift_onset_s"])
+    out["valid_until_s"] = float(valid)
     out["outside_contact_table"] = bool(ds.attrs.get("outside_contact_table", False))
-    out["derailment_risk"] = bool((np.isfinite(nad) and out["max_y_over_q"] > nad)
-                                  or out["wheel_lift"] or out["outside_contact_table"])
+    out["derailment_risk"] = bool((np.isfinite(nad) and out["max_y_over_q_2m"] > nad)
+                                  or out["wheel_lift"] or out["outside_contact_table"]
+                                  or out["derailed"])
     return out
 
 
@@ -797,10 +844,54 @@ def _max_y_over_q(ds: Any, min_load_fraction: float = 0.1) -> float:
     return float(np.abs(ds["lateral_force_y_n"].values[ok] / q[ok]).max())
 
 
-def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: int = 0) -> Any:
+def y_over_q_sliding(ds: Any, window_m: float = 2.0, min_load_fraction: float = 0.1) -> Any:
+    """Y/Q of every wheel as a sliding mean over ``window_m`` of track (EN 14363: 2 m) [-].
+
+    The mean runs over the samples of the last ``window_m / v`` seconds; a window that holds
+    a sample with the wheel carrying less than ``min_load_fraction`` of the static wheel load
+    (nearly or fully lifted: Y/Q is then no flange-climb measure) gives NaN, as do the first
+    samples before a full window.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``(time, wheelset, side)``, named ``y_over_q_2m`` for the default window.
+    """
+    import xarray as xr
+
+    w = require_positive("window_m", window_m, "m")
+    t = ds["time"].values
+    if t.size < 2:
+        raise InputError("the run holds fewer than two samples: no sliding Y/Q")
+    n = max(1, int(round(w / (float(ds.attrs["speed_m_s"]) * float(t[1] - t[0])))))
+    q = ds["wheel_load_q_n"].values
+    y = ds["lateral_force_y_n"].values
+    q0 = float(ds.attrs.get("static_wheel_load_n", 0.0))
+    ok = q >= min_load_fraction * q0
+    r = np.where(ok, y / np.where(ok, q, 1.0), 0.0)
+    out = np.full(r.shape, np.nan)
+    if t.size >= n:
+        c = np.cumsum(np.concatenate([np.zeros((1,) + r.shape[1:]), r]), axis=0)
+        cb = np.cumsum(np.concatenate([np.zeros((1,) + r.shape[1:]), (~ok).astype(float)]),
+                       axis=0)
+        mean = (c[n:] - c[:-n]) / n
+        bad = (cb[n:] - cb[:-n]) > 0
+        out[n - 1:] = np.where(bad, np.nan, mean)
+    name = "y_over_q_2m" if w == 2.0 else f"y_over_q_{w:g}m"
+    da = xr.DataArray(out, coords=ds["wheel_load_q_n"].coords, dims=ds["wheel_load_q_n"].dims,
+                      name=name)
+    da.attrs.update(window_m=w, window_samples=n, units="-")
+    return da
+
+
+def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: int = 0,
+               compare: Any = None, labels: tuple[str, str] | None = None) -> Any:
     """Paper Fig. 19: car-body lateral and one wheelset's lateral displacement vs time.
 
-    Returns the matplotlib figure (saved to ``path`` when given).
+    The part of a run the model no longer describes (:func:`train_summary`'s
+    ``valid_until_s``: a wheel the bilateral contact holds down, or a derailment) is shaded;
+    ``compare`` overlays a second run of the same case (e.g. the one-sided contact), with
+    ``labels`` for the two runs. Returns the matplotlib figure (saved to ``path`` when given).
     """
     import matplotlib
 
@@ -808,20 +899,41 @@ def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: in
         matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    t = ds["time"].values
-    fig, axes = plt.subplots(2, 1, figsize=(7.0, 5.0), sharex=True)
-    axes[0].plot(t, 1e3 * ds["carbody_lateral_m"].values[:, coach], color="C0")
+    runs = [ds] if compare is None else [ds, compare]
+    if labels is None:
+        labels = tuple(f"{r.attrs.get('constraint', 'penalty')} contact" for r in runs)
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 5.4), sharex=True)
+    for k, r in enumerate(runs):
+        t = r["time"].values
+        s = train_summary(r)
+        col = f"C{k}"
+        axes[0].plot(t, 1e3 * r["carbody_lateral_m"].values[:, coach], color=col,
+                     label=labels[k])
+        axes[1].plot(t, 1e3 * r["wheelset_lateral_m"].values[:, wheelset], color=col)
+        if s["valid_until_s"] < s["end_time_s"] - 1e-9:
+            why = "derailed" if s["derailed"] else "a wheel lifts"
+            for ax in axes:
+                ax.axvline(s["valid_until_s"], color=col, lw=0.8, ls=":")
+            axes[1].annotate(f"{why} ({s['valid_until_s']:.2f} s)",
+                             xy=(s["valid_until_s"], 0.0), xycoords=("data", "axes fraction"),
+                             xytext=(3, 4 + 12 * k), textcoords="offset points", fontsize=7,
+                             color=col)
+            if not s["derailed"]:
+                for ax in axes:
+                    ax.axvspan(s["valid_until_s"], s["end_time_s"], color=col, alpha=0.07,
+                               lw=0)
     axes[0].set_ylabel(f"car body {coach} lateral [mm]")
     g = ds["gust_force_n"].values
     if np.any(g != 0):
         ax2 = axes[0].twinx()
-        ax2.plot(t, g / 1e3, color="0.6", lw=0.8, ls="--")
+        ax2.plot(ds["time"].values, g / 1e3, color="0.6", lw=0.8, ls="--")
         ax2.set_ylabel("gust [kN]", color="0.4")
-    axes[1].plot(t, 1e3 * ds["wheelset_lateral_m"].values[:, wheelset], color="C1")
     axes[1].set_ylabel(f"wheelset {wheelset} lateral [mm]")
     axes[1].set_xlabel("time [s]")
+    if compare is not None:
+        axes[0].legend(fontsize=7, loc="upper left")
     fig.suptitle(f"{ds.attrs['n_coaches']} coach(es) at {3.6 * ds.attrs['speed_m_s']:.0f} km/h "
-                 f"over {ds.attrs['bridge']} (cf. paper Fig. 19)")
+                 f"over {ds.attrs['bridge']} (cf. paper Fig. 19)", fontsize=10)
     for ax in axes:
         ax.grid(True, lw=0.3)
     fig.tight_layout()
