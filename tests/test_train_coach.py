@@ -169,3 +169,25 @@ def test_cli_gust_options(capsys):
                       (["--gust-height", "0"], "--gust-height must be > 0 m")):
         assert main(["train-cross", "--end-time", "0.1", *args]) != 0
         assert msg in capsys.readouterr().err
+
+
+def test_exact_constraints_coach_matches_penalty_and_carries_weight():
+    """Exact z(y), theta(y) constraints (Lagrange multipliers as normal loads) for the coach:
+    cone of conicity 0.179 on rigid track, every wheelset released 2 mm off centre, 1.5 s.
+    The wheel loads sum to the weight at the end (measured 5e-9 relative), the wheelsets
+    ride on z(y) to round-off, and the lateral motion matches the penalty form within 5 % of
+    the 2 mm release (measured 2 %: the penalty's compliance and damping, and the exact
+    form's normal loads lagging one step)."""
+    from vbi_exudyn.interaction.wheel_rail import ConicalLaw
+
+    law = ConicalLaw(0.179)
+    runs = {c: simulate_train(bridge=None, end_time_s=1.5, initial_lateral_m=2e-3,
+                              constraint=c, contact_law=law) for c in ("exact", "penalty")}
+    ex = runs["exact"]
+    weight = COACH.total_mass_kg * COACH.gravity_m_s2
+    assert ex["wheel_load_q_n"].values[-1].sum() == pytest.approx(weight, rel=1e-5)
+    y = ex["wheelset_lateral_m"].values
+    vals, _, _ = law.evaluate(y.ravel())
+    assert np.abs(ex["wheelset_vertical_m"].values.ravel() - vals[:, 0]).max() < 1e-12
+    diff = np.abs(y - runs["penalty"]["wheelset_lateral_m"].values).max()
+    assert diff < 0.05 * 2e-3, diff

@@ -31,6 +31,11 @@ def test_conical_wheelset_klingel_wavelength(constraint):
     wl = oscillation_wavelength(run.time_s, run.y_m, run.speed_m_s)
     assert abs(wl / KLINGEL - 1.0) < 0.01  # measured 1.4e-4
     assert run.newton_per_step < 4.0
+    # the wheelset rides on the law: z = z(y), theta = theta(y) (exact: to round-off,
+    # penalty: within the penalty violation ~ load / k_z = 1.8e-4 m; measured 8e-6 m)
+    vals, _, _ = law.evaluate(run.y_m)
+    tol = 1e-12 if constraint == "exact" else 2e-4
+    assert np.abs(run.z_m - vals[:, 0]).max() < tol
 
 
 def test_conical_wheelset_roll_rate_wavelength():

@@ -29,16 +29,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--end-time", type=float, default=3.0, metavar="S",
                    help="simulated time in s (3.0)")
     p.add_argument("--time-step", type=float, default=1e-3, metavar="S", help="step in s (1e-3)")
-    p.add_argument("--constraint", default=None, choices=("penalty", "unilateral"),
-                   help="wheel-rail normal contact: bilateral penalty z(y), theta(y) "
-                   "(the paper's) or one-sided per wheel (wheels may lift); default: the "
+    p.add_argument("--constraint", default=None, choices=("penalty", "exact", "unilateral"),
+                   help="wheel-rail normal contact: bilateral z(y), theta(y) as penalty "
+                   "forces (the paper's) or exact constraints, or one-sided per wheel (wheels "
+                   "may lift); default: the "
                    "vehicle file's [contact] constraint")
     p.add_argument("--gust-force", type=float, default=None, metavar="N",
                    help="gust force in N (default: the vehicle file's, 98.1 kN)")
     p.add_argument("--gust-height", type=float, default=None, metavar="M",
                    help="height of the gust's point above the rail in m (default: the "
                    "vehicle file's, CG + 1.0 m = 2.8 m)")
-    p.add_argument("--compare", default=None, choices=("penalty", "unilateral"),
+    p.add_argument("--compare", default=None, choices=("penalty", "exact", "unilateral"),
                    metavar="CONSTRAINT",
                    help="run the case a second time with this normal contact and overlay it in "
                    "the plot (JSON: under \"compare\")")
@@ -95,6 +96,7 @@ def _train_cross(args: argparse.Namespace) -> int:
         labels = None
         if other is not None:
             names = {"penalty": "bilateral z(y), theta(y) (paper)",
+                     "exact": "exact z(y), theta(y) constraints",
                      "unilateral": "one-sided per wheel (wheels may lift)"}
             labels = (names[summary["constraint"]], names[args.compare])
         plot_fig19(ds, args.plot, compare=other, labels=labels)

@@ -224,7 +224,7 @@ def simulate_wheelset(
         jacobianUserFunction=contacts.jacobian_user_function))
     exact_obj = None
     if constraint == "exact":
-        ec = ExactConstraint(contacts, 0, bridge=False)
+        ec = ExactConstraint(contacts, 0, bridge=False, reference=[0.0, 0.0, r_c, 0.0, 0.0, 0.0])
         m0 = mbs.AddMarker(eii.MarkerNodeCoordinates(nodeNumber=node))
         m1 = mbs.AddMarker(eii.MarkerNodeCoordinates(nodeNumber=gnode))
         exact_obj = mbs.AddObject(eii.ObjectConnectorCoordinateVector(
@@ -356,6 +356,8 @@ class TrainSystem:
     settings: Any
     build_wall_s: float
     derailment: dict = field(default_factory=dict)
+    reactions: np.ndarray | None = None
+    exact_ae_indices: list = field(default_factory=list)
 
 
 def build_train_system(
@@ -392,8 +394,8 @@ def build_train_system(
         raise InputError(f"n_coaches must be at least 1, got {n_coaches!r}")
     ck = veh.contact
     form = ck.constraint if constraint is None else constraint
-    if form not in ("penalty", "unilateral"):
-        raise InputError(f"constraint must be 'penalty' or 'unilateral', got {form!r}")
+    if form not in ("penalty", "exact", "unilateral"):
+        raise InputError(f"constraint must be 'penalty', 'exact' or 'unilateral', got {form!r}")
     law = contact_law if contact_law is not None else track_law(
         veh.track, ck.table_smoothing_m, ck.table_half_range_m)
     params = wheelset_parameters(
@@ -474,6 +476,24 @@ def build_train_system(
         name="wheel-rail", nodeNumbers=nodes, massMatrix=np.zeros((nc, nc)),
         forceUserFunction=contacts.force_user_function,
         jacobianUserFunction=contacts.jacobian_user_function))
+    exact_objs: list[int] = []
+    if form == "exact":
+        # z(y), theta(y) of every wheelset as two algebraic equations against the bridge
+        # coordinates (the rails follow the deck) or a ground node; the creep forces take
+        # the normal loads from the reactions of the previous step (pre-step function)
+        other = bridge_node if bridge_node is not None else mbs.AddNode(
+            eii.NodePointGround(referenceCoordinates=[0.0, 0.0, 0.0]))
+        m1 = mbs.AddMarker(eii.MarkerNodeCoordinates(nodeNumber=other))
+        for i, n in enumerate(train.wheelset_nodes):
+            ec = ExactConstraint(contacts, i, bridge=bridge_node is not None,
+                                 reference=mbs.GetNodeParameter(n, "referenceCoordinates"))
+            m0 = mbs.AddMarker(eii.MarkerNodeCoordinates(nodeNumber=n))
+            exact_objs.append(mbs.AddObject(eii.ObjectConnectorCoordinateVector(
+                markerNumbers=[m0, m1], scalingMarker0=np.zeros((2, 1)),
+                constraintUserFunction=ec.constraint_user_function,
+                jacobianUserFunction=ec.jacobian_user_function)))
+        contacts.reaction[:, 0] = train.wheelset_static_load_n
+        contacts.reaction[:, 1] = 0.0
     if initial_lateral_m:
         vals, _, _ = law.evaluate(np.full(1, float(initial_lateral_m)))
         for n in train.wheelset_nodes:
@@ -494,7 +514,19 @@ def build_train_system(
     ws_nodes = list(train.wheelset_nodes)
     coord_out = exu.OutputVariableType.Coordinates
 
+    reactions = (np.tile(contacts.reaction, (t.size, 1, 1)) if form == "exact" else None)
+    ltg: list[np.ndarray] = []
+
     def pre_step(mbs_, t_):  # noqa: ANN001  (t_ is the end of the step)
+        if reactions is not None and t_ > 1.5 * h:
+            # Lagrange multipliers of the step just completed: the normal loads of this one
+            ae = np.asarray(mbs_.systemData.GetAECoordinates())
+            k = min(max(int(round(t_ / h)) - 1, 0), t.size - 1)
+            for i, idx in enumerate(ltg):
+                lam = ae[idx]
+                if np.all(np.isfinite(lam)):
+                    contacts.reaction[i] = [-lam[0], -lam[1]]
+            reactions[k] = contacts.reaction
         if gust_load is not None:
             mbs_.SetLoadParameter(gust_load, "loadVector", [0.0, gust.value(t_), 0.0])
         if np.isfinite(y_limit):
@@ -523,6 +555,7 @@ def build_train_system(
                 nodeNumber=bridge_node, storeInternal=True, writeToFile=False,
                 outputVariableType=ov))
     mbs.Assemble()
+    ltg.extend(np.asarray(mbs.systemData.GetObjectLTGAE(o), dtype=int) for o in exact_objs)
     opts = SolverOptions(time_step_s=h, spectral_radius=spectral_radius,
                          **_newton_options(form))
     settings = make_settings(h, n_steps * h, opts,
@@ -533,7 +566,7 @@ def build_train_system(
                        contacts=contacts, sensors=sens, time_s=t, modal=modal, length_m=length,
                        bridge_node=bridge_node, law=law, params=params, constraint=form,
                        y_irr_m=yi, speed_m_s=v, settings=settings, build_wall_s=build_wall,
-                       derailment=watch)
+                       derailment=watch, reactions=reactions, exact_ae_indices=ltg)
 
 
 def simulate_train(
@@ -618,6 +651,10 @@ def simulate_train(
         t, yi = t[:n_rec], yi[:n_rec]
         # the solver stopped in the pre-step of the next step: n_rec - 1 steps were done
         stats = replace(stats, n_steps=n_rec - 1)
+    if ts.reactions is not None:  # the last step's multipliers (no pre-step follows it)
+        ae = np.asarray(mbs.systemData.GetAECoordinates())
+        for i, idx in enumerate(ts.exact_ae_indices):
+            ts.reactions[n_rec - 1, i] = -ae[idx]
 
     def stored(key: Any) -> np.ndarray:
         d = np.asarray(mbs.GetSensorStoredData(sens[key]))
@@ -627,7 +664,7 @@ def simulate_train(
 
     rec = {k: stored(k) for k in sens}
     ds = _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, stats,
-                  build_wall, v, deck_points, bridge)
+                  build_wall, v, deck_points, bridge, reactions=ts.reactions)
     fl = flange_data(law)
     nad = (nadal_limit(fl["flange_angle_rad"], params.friction)
            if np.isfinite(fl["flange_angle_rad"]) else float("nan"))
@@ -642,7 +679,7 @@ def simulate_train(
 
 
 def _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, stats,  # noqa: ANN001
-             build_wall, v, deck_points, bridge_name) -> Any:
+             build_wall, v, deck_points, bridge_name, reactions=None) -> Any:
     """Assemble the outputs as an ``xarray.Dataset``."""
     import xarray as xr
 
@@ -660,6 +697,8 @@ def _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, sta
     for k in range(t.size):
         q = np.concatenate([qb[k], qw[k].ravel()])
         qt = np.concatenate([qbt[k], qwt[k].ravel()])
+        if reactions is not None:  # exact constraints: the step's Lagrange multipliers
+            contacts.reaction[:] = reactions[k]
         st = contacts.state(float(t[k]), q, qt)
         f = st.forces.reshape(2, n_ws, 3).transpose(1, 0, 2)
         nn = st.normal.reshape(2, n_ws).T

@@ -802,15 +802,27 @@ class ExactConstraint:
     """Exact z(y), theta(y) of one wheelset as ``ObjectConnectorCoordinateVector`` functions.
 
     Marker 0: the wheelset node's 6 coordinates; marker 1: a ground node (rigid track) or the
-    bridge node (the rails follow the deck, ``w = Phi q_b``). Two equations
+    bridge node (the rails follow the deck, ``w = Phi q_b``). Exudyn hands the user functions
+    the marker coordinates as reference + displacement: ``reference`` (the wheelset node's
+    reference coordinates) is subtracted; the bridge node's reference is zero. Two equations
     ``[u_z - z(y_rel) - w, theta - theta(y_rel)]``; at velocity level their time derivatives.
     """
 
-    def __init__(self, contacts: WheelRailContacts, index: int, bridge: bool) -> None:
+    def __init__(self, contacts: WheelRailContacts, index: int, bridge: bool,
+                 reference: Any = None) -> None:
         self.c = contacts
         self.i = int(index)
         self.bridge = bool(bridge)
+        #: reference coordinates of the wheelset node: Exudyn passes the marker coordinates
+        #: as reference + displacement to the user functions, the laws act on displacements
+        self.reference = (np.zeros(6) if reference is None
+                          else np.asarray(reference, dtype=float).reshape(6))
         self.n_calls = 0
+
+    def _displacements(self, q: np.ndarray) -> np.ndarray:
+        q = np.array(q, dtype=float)
+        q[:6] -= self.reference
+        return q
 
     def _geo(self, t: float, q: np.ndarray):
         c = self.c
@@ -824,7 +836,7 @@ class ExactConstraint:
         """Constraint equations (position or velocity level)."""
         self.n_calls += 1
         c = self.c
-        q = np.asarray(q)
+        q = self._displacements(q)
         q_t = np.asarray(q_t)
         n, v, d = self._geo(t, q)
         sch = c.schedule
@@ -843,7 +855,7 @@ class ExactConstraint:
     def jacobian_user_function(self, mbs, t, item_number, q, q_t, velocity_level):  # noqa: ANN001
         """d(constraints)/d(q) over both markers' coordinates (2, 6 [+ n_modes])."""
         c = self.c
-        q = np.asarray(q)
+        q = self._displacements(q)
         n, v, d = self._geo(t, q)
         jac = np.zeros((2, q.size))
         jac[0, 2] = 1.0

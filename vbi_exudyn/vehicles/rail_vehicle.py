@@ -77,7 +77,8 @@ class ContactSettings:
     """Wheel-rail settings of the coach (see :class:`~vbi_exudyn.interaction.wheel_rail.
     WheelRailParameters`): penalty stiffness/damping, tangential law, table smoothing [m],
     normal-contact form ``constraint`` ("penalty": bilateral z(y), theta(y) penalty;
-    "unilateral": one-sided penalty per wheel, a wheel can lift)."""
+    "exact": the same laws as algebraic constraints; "unilateral": one-sided penalty per
+    wheel, a wheel can lift)."""
 
     penalty_kz_n_m: float
     penalty_ktheta_nm_rad: float
@@ -239,9 +240,9 @@ class RailVehicle:
         if tang not in ("fastsim", "linear"):
             raise ModelFileError(f"tangential in {ck} must be 'fastsim' or 'linear', got {tang!r}")
         form = k.get("constraint", "penalty")
-        if form not in ("penalty", "unilateral"):
-            raise ModelFileError(f"constraint in {ck} must be 'penalty' or 'unilateral', "
-                                 f"got {form!r}")
+        if form not in ("penalty", "exact", "unilateral"):
+            raise ModelFileError(f"constraint in {ck} must be 'penalty', 'exact' or "
+                                 f"'unilateral', got {form!r}")
         contact = ContactSettings(
             _num(k, "penalty_kz_n_m", "N/m", ck, positive=True),
             _num(k, "penalty_ktheta_nm_rad", "N m/rad", ck, positive=True),
