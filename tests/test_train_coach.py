@@ -191,3 +191,13 @@ def test_exact_constraints_coach_matches_penalty_and_carries_weight():
     assert np.abs(ex["wheelset_vertical_m"].values.ravel() - vals[:, 0]).max() < 1e-12
     diff = np.abs(y - runs["penalty"]["wheelset_lateral_m"].values).max()
     assert diff < 0.05 * 2e-3, diff
+
+
+def test_exact_constraints_say_why_they_fail_when_a_wheel_lifts():
+    """The paper's gust with exact bilateral constraints: Newton fails after the multipliers
+    turn a wheel load negative (measured: stop at 1.084 s, pulling wheel from 0.917 s); the
+    error says so and names the one-sided contact."""
+    from vbi_exudyn.errors import SolverError
+
+    with pytest.raises(SolverError, match="pulling wheel.*unilateral"):
+        paper_scenario(constraint="exact", end_time_s=1.5)

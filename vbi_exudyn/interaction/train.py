@@ -510,7 +510,7 @@ def build_train_system(
     # contact table has run past the flange tip; the table (and the model) no longer
     # describe the contact, so the run ends there (the results up to that step are kept)
     y_limit = flange_data(law)["table_half_range_m"]
-    watch = {"derailed": False, "time_s": float("nan"), "wheelset": -1}
+    watch = {"derailed": False, "time_s": float("nan"), "wheelset": -1, "lift_s": float("nan")}
     ws_nodes = list(train.wheelset_nodes)
     coord_out = exu.OutputVariableType.Coordinates
 
@@ -527,6 +527,11 @@ def build_train_system(
                 if np.all(np.isfinite(lam)):
                     contacts.reaction[i] = [-lam[0], -lam[1]]
             reactions[k] = contacts.reaction
+            # a wheel pulls (negative load) where |M_theta| / e0 exceeds F_z / 2 (tread contact)
+            fz, mt = contacts.reaction[:, 0], contacts.reaction[:, 1]
+            if not np.isfinite(watch["lift_s"]) and np.any(
+                    0.5 * fz - np.abs(mt) / contacts.e0 < 0.0):
+                watch["lift_s"] = float(t[k])
         if gust_load is not None:
             mbs_.SetLoadParameter(gust_load, "loadVector", [0.0, gust.value(t_), 0.0])
         if np.isfinite(y_limit):
@@ -644,7 +649,16 @@ def simulate_train(
     modal, length, bridge_node = ts.modal, ts.length_m, ts.bridge_node
     law, params, form, yi, v = ts.law, ts.params, ts.constraint, ts.y_irr_m, ts.speed_m_s
     settings, build_wall = ts.settings, ts.build_wall_s
-    stats = solve_dynamic(mbs, settings, accept_stop=lambda: ts.derailment["derailed"])
+    try:
+        stats = solve_dynamic(mbs, settings, accept_stop=lambda: ts.derailment["derailed"])
+    except SolverError as exc:
+        lift = ts.derailment["lift_s"]
+        if np.isfinite(lift):
+            raise SolverError(f"{exc}; the reactions show a pulling wheel from t = {lift:.3f} s, "
+                              "which the exact bilateral constraint cannot represent: use "
+                              "constraint='unilateral' (or 'penalty' to continue past it)"
+                              ) from exc
+        raise
     n_rec = t.size
     if ts.derailment["derailed"]:
         n_rec = int(round(ts.derailment["time_s"] / time_step_s)) + 1
