@@ -27,6 +27,7 @@ _COMMAND_MODULES = (
     "vbi_exudyn.commands.ride",
     "vbi_exudyn.commands.rail",
     "vbi_exudyn.commands.train",
+    "vbi_exudyn.commands.stability",
 )
 
 
