@@ -85,10 +85,9 @@ def test_linearisation_matches_central_differences(cone):
     """Exudyn's projected K, D (numerical Jacobian of the contact forces) against central
     differences of the full ODE2 right-hand side at 80 m/s; each entry scaled by
     sqrt(|K_ii K_jj|) (D likewise) must agree to 1e-6 (measured 7e-9 K, 1.1e-7 D). M equals the
-    body masses and inertias of the vehicle file (1e-9). The analytic Newton Jacobian agrees
-    in every car-body and bogie row (suspension only, 1e-6) but not in the wheelset
-    lateral/roll block: it leaves out the load dependence of the spin creep forces
-    (K[y, roll] = -2.37e7 N/rad against -2.50e6 N/rad measured, see the module notes)."""
+    body masses and inertias of the vehicle file (1e-9). The analytic Newton Jacobian (with
+    the load dependence of the creep forces) agrees to 5e-3 in K (measured 2.5e-3: the shift
+    dependence of the normal-force split is left out of it) and 1e-6 in D (3.5e-11)."""
     v = 80.0
     lin = linearised_coach(v, vehicle=COACH, cone=cone)
     ts = build_train_system(COACH, bridge=None, speed_m_s=v, end_time_s=1e-2,
@@ -117,12 +116,12 @@ def test_linearisation_matches_central_differences(cone):
         i = lin.labels.index(lab)
         assert lin.M[i, i] == pytest.approx(m, rel=1e-9)
     assert np.abs(lin.M - np.diag(np.diag(lin.M))).max() < 1e-9 * np.abs(lin.M).max()
-    # analytic Jacobian: identical rows for the bodies, not for the wheelset lateral/roll
+    # the analytic Newton Jacobian (incl. the load dependence of the creep forces)
     ana = linearised_coach(v, vehicle=COACH, cone=cone, linearisation="analytic")
-    body = np.array([i for i, lab in enumerate(lin.labels) if not lab.startswith("wheelset")])
-    assert np.max(np.abs(ana.K - kc)[body] / sk[body]) < 1e-6
-    iy, ir = lin.labels.index("wheelset0.y"), lin.labels.index("wheelset0.roll")
-    assert abs(ana.K[iy, ir] - kc[iy, ir]) > 0.5 * abs(kc[ir, iy])
+    ek = np.max(np.abs(ana.K - kc) / sk)
+    ed = np.max(np.abs(ana.D - dc) / sd)
+    print(f"analytic vs central differences: K {ek:.3g}, D {ed:.3g}")
+    assert ek < 5e-3 and ed < 1e-6
 
 
 def test_carbody_bounce_closed_form(cone):

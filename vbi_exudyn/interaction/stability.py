@@ -25,13 +25,12 @@ the free unit vectors, checked). Two Jacobians of the wheel-rail forces:
   it agrees with central differences of the whole system's ODE2 right-hand side to 1e-7
   (entries relative to sqrt(K_ii K_jj), measured).
 - ``"analytic"``: the contact object's analytic Jacobian
-  (:meth:`~vbi_exudyn.interaction.wheel_rail.WheelRailContacts.stiffness_damping`). It leaves
-  out the variation of the creep forces with the normal load; at the centred state the spin
-  creepage of the coned wheels (``-+ sin(gamma) / r``) carries creep forces, and the load
-  transfer of a roll changes them, so this Jacobian misses part of the lateral/roll stiffness
-  (measured at 80 m/s: ``K[y, roll]`` = -2.37e7 N/rad against -2.50e6 N/rad from the force
-  function) and predicts a higher critical speed (95.1 m/s instead of 86.7 m/s for the
-  Manchester coach). Good enough for Newton, not for stability.
+  (:meth:`~vbi_exudyn.interaction.wheel_rail.WheelRailContacts.stiffness_damping`), including
+  the variation of the creep forces with the normal loads (at the centred state the spin
+  creepage of the coned wheels, ``-+ sin(gamma) / r``, carries creep forces, and the load
+  transfer of a roll changes them). It leaves out the shift dependence of the normal-force
+  split: at 80 m/s it agrees with central differences to 2.5e-3 in K (relative to
+  sqrt(K_ii K_jj)); the critical speed of the Manchester coach is 86.9 m/s against 86.7 m/s.
 
 Modes
 -----

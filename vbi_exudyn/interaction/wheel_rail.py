@@ -538,6 +538,21 @@ class WheelRailContacts:
                 ha2, hb2 = self.hertz(curv_a, curv_b, normal + dn)
                 f2, _ = self._tangential(ha2, hb2, normal + dn, xi, eta, spin, False)
                 uni["dforce_dn"] = (f2 - f) / dn[:, None] * on[:, None]
+        elif jac is not None and self.constraint == "penalty":
+            # the same load dependence for the bilateral penalty (the spin creep forces of
+            # coned wheels change with the load shift of a roll); where the normal force is
+            # clamped at N_MIN_N it does not vary
+            dn = 1.0e-6 * normal + 1.0e-3
+            ha2, hb2 = self.hertz(curv_a, curv_b, normal + dn)
+            f2, _ = self._tangential(ha2, hb2, normal + dn, xi, eta, spin, False)
+            free = (np.concatenate([n_l, n_r]) > N_MIN_N).astype(float)
+            uni["dforce_dn"] = (f2 - f) / dn[:, None] * free[:, None]
+            # N_L, N_R are linear in (F_z, M_theta) at a given shift: their unit responses
+            one, zero = np.ones_like(fz), np.zeros_like(fz)
+            al, ar, _, _ = self.normal_split(v, d, one, zero)
+            bl, br, _, _ = self.normal_split(v, d, zero, one)
+            uni["dn_dfz"] = np.concatenate([al, ar])
+            uni["dn_dmth"] = np.concatenate([bl, br])
         st = _State(n=n, y=y, v=v, d=d, d2=d2, fz=fz, mth=mth, q_load=np.column_stack([ql, qr]),
                     normal=normal, creep=np.column_stack([xi, eta, spin]), forces=f, jac=jac)
         st.extra.update(cg=cg, sg=sg, a=ha, b=hb, normal_signed=np.concatenate([n_l, n_r]),
@@ -776,6 +791,20 @@ class WheelRailContacts:
                         + p.penalty_ktheta_nm_rad * np.outer(g2, g2)
                     D += p.penalty_cz_n_s_m * np.outer(g1, g1) \
                         + p.penalty_ctheta_nm_s_rad * np.outer(g2, g2)
+                    if self.constraint == "penalty" and "dforce_dn" in st.extra:
+                        # creep forces through the normal loads: dQ/dq = sum_k B_k^T dF_k/dN_k
+                        # (dN_k/dF_z dF_z/dq + dN_k/dM_theta dM_theta/dq), with
+                        # dF_z/dq = -k_z grad g_1 - c_z d/dt, dM_theta/dq = -k_t grad g_2 ...
+                        ex = st.extra
+                        for side in range(2):
+                            k = side * nw + i
+                            bf = np.zeros(nc)
+                            bf[c0:c0 + 6] = B[k].T @ ex["dforce_dn"][k]
+                            a_k, b_k = ex["dn_dfz"][k], ex["dn_dmth"][k]
+                            K += np.outer(bf, a_k * p.penalty_kz_n_m * g1
+                                          + b_k * p.penalty_ktheta_nm_rad * g2)
+                            D += np.outer(bf, a_k * p.penalty_cz_n_s_m * g1
+                                          + b_k * p.penalty_ctheta_nm_s_rad * g2)
                     if nm:
                         K[:, :nm] -= p.penalty_cz_n_s_m * self.v * np.outer(
                             g1, sch.dphi_dx[st.n, i])
