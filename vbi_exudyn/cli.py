@@ -28,6 +28,7 @@ _COMMAND_MODULES = (
     "vbi_exudyn.commands.rail",
     "vbi_exudyn.commands.train",
     "vbi_exudyn.commands.stability",
+    "vbi_exudyn.commands.crosswind",
 )
 
 
