@@ -68,24 +68,28 @@ def test_rigid_closed_form(coach):
 
 
 def test_roll_moment_balance_quasi_static(slow_gust, coach):
-    """Slow ramp: contact moment = F h_F + g sum m y - C (+ dH/dt), to 2 %.
+    """Slow ramp: contact moment = F h_F + g sum m y (+ dH/dt).
 
-    C is the couple of the Cartesian suspension springs (their vertical loads times the
-    lateral offset of their ends), which the model does not transmit; the bogie roll is not
-    recorded, which leaves ~1 % (measured +1.1 % at 40 kN).
+    The suspensions carry the couple of their sheared, loaded springs (P d). At 40 kN,
+    averaged over the hold: 1.2 % without the d'Alembert terms (the coach keeps a small sway),
+    3e-4 with them (limits 2 % and 0.5 %); instant by instant with them 2 % (the bogie roll is
+    not recorded).
     """
     ds = slow_gust["dataset"]
     t_hold = slow_gust["start_s"] + slow_gust["rise_s"]
     qs = roll_moment_balance(ds, coach, height_above_rail_m=H_F,
                              window_s=(t_hold, t_hold + 2.5), inertia=False)
     assert qs["force_n"] == pytest.approx(40e3)
-    assert abs(qs["residual_model"]) < 0.02
+    assert abs(qs["residual"]) < 0.02
+    qd = roll_moment_balance(ds, coach, height_above_rail_m=H_F,
+                             window_s=(t_hold, t_hold + 2.5), inertia=True)
+    assert abs(qd["residual"]) < 0.005, qd["residual"]
     # the gust's own moment is most of it; the bodies' lateral shift adds ~20 %
     assert qs["gravity_moment_nm"] / qs["gust_moment_nm"] == pytest.approx(0.22, abs=0.04)
     # instant by instant, with the d'Alembert terms, during the ramp and the hold
     for t in (1.0, 2.0, 2.7, 3.5, 4.5):
         b = roll_moment_balance(ds, coach, height_above_rail_m=H_F, window_s=(t, t + 2e-3))
-        assert abs(b["residual_model"]) < 0.02, (t, b)
+        assert abs(b["residual"]) < 0.02, (t, b)
 
 
 def test_rigid_lower_bound_and_dynamic_amplification(slow_gust, short_runs, coach):

@@ -66,7 +66,8 @@ def test_lateral_momentum_balance_closes(gust_run):
 def test_vertical_momentum_balance_closes(gust_run):
     """sum Q - M g = d/dt sum m dz/dt: impulse against vertical momentum (tolerance 3 % of
     max|P_z|; P_z comes from the roll-induced heave of the bodies, so it is small and the
-    differentiation error weighs more), and the mean of sum Q equals the weight to 0.5 %."""
+    differentiation error weighs more). (The mean of sum Q is not the weight over a run this
+    short: it differs by the change of vertical momentum over the duration.)"""
     ds = gust_run
     t = ds["time"].values
     pz = _momentum(ds, "carbody_vertical_m", "bogie_vertical_m", "wheelset_vertical_m")
@@ -76,7 +77,6 @@ def test_vertical_momentum_balance_closes(gust_run):
     err = np.abs(imp - pz).max() / np.abs(pz).max()
     assert np.abs(pz).max() > 100.0
     assert err < 0.03, err
-    assert abs(q.mean() / weight - 1.0) < 5e-3
 
 
 def test_table_covers_flange_climb():

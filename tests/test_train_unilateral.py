@@ -219,9 +219,9 @@ def test_gust_lifts_windward_wheels_without_pulling():
 
 def test_paper_scenario_unilateral_lifts_and_derails():
     """The paper's scenario with one-sided contact at the default 1 ms step (about 10 s): no
-    wheel load below zero, the windward wheels lift (measured 0.83 s in all), the lifted coach
-    lands and its wheelsets run past the flange tip: the run ends there (measured 1.877 s,
-    wheelset 2) with the results up to that step, and the lateral momentum balance of the
+    wheel load below zero, the windward wheels lift (measured 0.91 s in all, from 1.043 s), the
+    lifted coach lands and its wheelsets run past the flange tip: the run ends there (measured
+    1.950 s) with the results up to that step, and the lateral momentum balance of the
     recorded part closes to 3 %."""
     ds = paper_scenario(constraint="unilateral")
     s = train_summary(ds)

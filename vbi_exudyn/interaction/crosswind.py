@@ -16,14 +16,12 @@ the left) on the car body at the height ``h_F`` [m] above the rail. It unloads t
 The bilateral penalty contact (``constraint="penalty"``) is used throughout: it is valid
 while no wheel lifts (``dQ/Q0 < 1``), which covers the search for the limit.
 
-Note on the suspension model: the primary and secondary springs are Exudyn Cartesian
-spring-dampers, which apply equal and opposite forces at two markers without the couple of
-their offset. With a relative lateral shift ``d`` of its ends a spring carrying the vertical
-load ``P`` therefore drops the couple ``P d`` from the coach's moment balance (the car body's
-weight acts, for the wheels, at the bogie's lateral position). :func:`roll_moment_balance`
-reports that term (``spring_couple_nm``) separately; it is ~9 % of the overturning moment of
-a quasi-static gust that closes the bump stops, by which the model under-estimates the
-unloading.
+Note on the suspension model: the primary and secondary springs must transmit the couple
+``P d`` of a spring carrying the vertical load ``P`` whose ends are shifted laterally by ``d``
+(the car body's weight then acts, for the wheels, at the car body's lateral position). The
+builder uses moment-consistent (intrinsic rigid-body) spring-dampers for that; with Cartesian
+spring-dampers, which drop the couple, the roll-moment balance missed ~9 % and the unloading
+was under-estimated by as much. :func:`roll_moment_balance` checks it.
 """
 
 from __future__ import annotations
@@ -346,19 +344,13 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
     From a run ``ds`` of :func:`~vbi_exudyn.interaction.train.simulate_train` with one
     coach, averaged over ``window_s`` = (t0, t1) [s]::
 
-        sum_c (y_c Q_c - z_c Y_c)  =  F h_F + g sum_i m_i y_i  -  C  +  dH/dt
+        sum_c (y_c Q_c - z_c Y_c)  =  F h_F + g sum_i m_i y_i  +  dH/dt
 
     - left: the track forces ``Q``, ``Y`` [N] at the contact points, ``y_c = y_w +- e(y_w)``,
       ``z_c = r0 + z_w - r(y_w)`` from the contact table (``e`` lateral semi-distance, ``r``
       rolling radius of each wheel, ``r0`` the centred radius);
     - ``h_F``: the gust height (CG height + car-body bounce + offset x cos(roll));
     - ``y_i``: lateral CG displacements of car body, bogies and wheelsets [m];
-    - ``C``: the couple the Cartesian suspension springs drop (module note),
-      ``C = P_2 sum_b d_2,b + P_1 sum_w d_1,w``, with the static vertical loads per bogie
-      ``P_2`` (secondary) and per wheelset ``P_1`` (primary) [N] and the lateral offsets of the
-      springs' ends ``d`` [m] (car-body point at the secondary height incl. its roll and yaw,
-      minus the bogie CG; bogie CG minus the wheelset; the bogie roll is not recorded and
-      neglected);
     - ``dH/dt = sum_i m_i (y_i z_i'' - z_i y_i'') + I_xx phi''`` of the car body, bogies and
       wheelsets (``inertia=True``; accelerations by central differences of the recorded
       displacements; the bogie and wheelset roll inertia, ~3 % of the car body's, neglected).
@@ -368,10 +360,8 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
     -------
     dict
         ``contact_moment_nm`` (left side), ``gust_moment_nm``, ``gravity_moment_nm``,
-        ``spring_couple_nm``, ``inertia_moment_nm`` [N m], ``residual_physical``
-        (left / (gust + gravity + inertia) - 1, [-]: the balance of a model without the
-        dropped couple), ``residual_model`` (left / (gust + gravity - couple + inertia) - 1),
-        ``force_n`` [N] (mean gust force in the window) and ``max_wheel_unloading`` (mean
+        ``inertia_moment_nm`` [N m], ``residual`` (left / (gust + gravity + inertia) - 1,
+        [-]), ``force_n`` [N] (mean gust force in the window) and ``max_wheel_unloading`` (mean
         over the window of 1 - min Q / Q0).
     """
     veh = _vehicle(vehicle)
@@ -404,23 +394,11 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
     ycb = ds["carbody_lateral_m"].values[sel, 0]
     zcb = ds["carbody_vertical_m"].values[sel, 0]
     rcb = ds["carbody_roll_rad"].values[sel, 0]
-    ycw = ds["carbody_yaw_rad"].values[sel, 0]
     ybg = ds["bogie_lateral_m"].values[sel]             # (t, 2)
     f = ds["gust_force_n"].values[sel]
     gust = f * (h_cg + zcb + dz * np.cos(rcb))
     m_cb, m_b, m_w = veh.carbody.mass_kg, veh.bogie.mass_kg, veh.wheelset.mass_kg
     grav = g * (m_cb * ycb + m_b * ybg.sum(axis=1) + m_w * yw.sum(axis=1))
-    st = veh.static_loads()
-    p2 = 2.0 * st["secondary_n"]                        # per bogie
-    p1 = 2.0 * st["primary_n"]                          # per wheelset
-    a_b = 0.5 * veh.bogie_pivot_distance_m
-    z2 = veh.secondary.height_m - h_cg                  # secondary point below the CG
-    couple = np.zeros_like(contact)
-    for ib, sx in enumerate((+1.0, -1.0)):
-        y_cb_pt = ycb + sx * a_b * np.sin(ycw) - z2 * np.sin(rcb)
-        couple += p2 * (y_cb_pt - ybg[:, ib])
-        for iw in (2 * ib, 2 * ib + 1):
-            couple += p1 * (ybg[:, ib] - yw[:, iw])
     dyn = np.zeros_like(contact)
     if inertia:
         def acc(name: str) -> np.ndarray:
@@ -439,15 +417,12 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
     q0 = float(ds.attrs["static_wheel_load_n"])
     m_c = float(contact.mean())
     rhs = float((gust + grav + dyn).mean())
-    c = float(couple.mean())
     return {
         "contact_moment_nm": m_c,
         "gust_moment_nm": float(gust.mean()),
         "gravity_moment_nm": float(grav.mean()),
-        "spring_couple_nm": c,
         "inertia_moment_nm": float(dyn.mean()),
-        "residual_physical": m_c / rhs - 1.0,
-        "residual_model": m_c / (rhs - c) - 1.0,
+        "residual": m_c / rhs - 1.0,
         "force_n": float(f.mean()),
         "max_wheel_unloading": float((1.0 - q.min(axis=(1, 2)) / q0).mean()),
     }

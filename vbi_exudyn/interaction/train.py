@@ -963,18 +963,24 @@ def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: in
         axes[0].plot(t, 1e3 * r["carbody_lateral_m"].values[:, coach], color=col,
                      label=labels[k])
         axes[1].plot(t, 1e3 * r["wheelset_lateral_m"].values[:, wheelset], color=col)
-        if s["valid_until_s"] < s["end_time_s"] - 1e-9:
-            why = "derailed" if s["derailed"] else "a wheel lifts"
+        marks = []
+        lift = s["wheel_lift_onset_s"]
+        if s["constraint"] != "unilateral" and np.isfinite(lift):
+            marks.append((lift, "a wheel lifts"))
+        if s["derailed"]:
+            marks.append((s["derailment_time_s"], "derailed"))
+        for tm, why in marks:
             for ax in axes:
-                ax.axvline(s["valid_until_s"], color=col, lw=0.8, ls=":")
-            axes[1].annotate(f"{why} ({s['valid_until_s']:.2f} s)",
-                             xy=(s["valid_until_s"], 0.0), xycoords=("data", "axes fraction"),
-                             xytext=(3, 4 + 12 * k), textcoords="offset points", fontsize=7,
-                             color=col)
-            if not s["derailed"]:
-                for ax in axes:
-                    ax.axvspan(s["valid_until_s"], s["end_time_s"], color=col, alpha=0.07,
-                               lw=0)
+                ax.axvline(tm, color=col, lw=0.8, ls=":")
+            top = why == "derailed"
+            axes[1].annotate(f"{why} ({tm:.2f} s)", xy=(tm, 1.0 if top else 0.0),
+                             xycoords=("data", "axes fraction"),
+                             xytext=(-3, -10 - 10 * k) if top else (3, 4 + 10 * k),
+                             textcoords="offset points", fontsize=7, color=col,
+                             ha="right" if top else "left")
+        if s["valid_until_s"] < t[-1] - 1e-9:
+            for ax in axes:
+                ax.axvspan(s["valid_until_s"], t[-1], color=col, alpha=0.07, lw=0)
     axes[0].set_ylabel(f"car body {coach} lateral [mm]")
     g = ds["gust_force_n"].values
     if np.any(g != 0):

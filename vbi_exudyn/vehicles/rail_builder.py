@@ -15,9 +15,11 @@ by the contact constraints, so a coach keeps **23 independent DOF**: car body an
 
 Suspensions
 -----------
-- primary per axle box, secondary per side: ``ObjectConnectorCartesianSpringDamper``
-  (3-component stiffness and damping) between markers at the same global point on both
-  bodies; the vertical preload is the spring ``offset`` (static equilibrium = reference).
+- primary per axle box, secondary per side: ``ObjectConnectorRigidBodySpringDamper`` with
+  the intrinsic (mid-frame) formulation and translational stiffness and damping only
+  (3 components) between markers at the same global point on both bodies; the vertical
+  preload is the spring ``offset`` (static equilibrium = reference). The intrinsic form keeps
+  the couple of a sheared, loaded spring (P d) that a Cartesian spring-damper drops.
 - anti-roll bar: ``ObjectConnectorRigidBodySpringDamper`` between car body and bogie with
   only the relative roll stiffness (a torsion spring: no vertical stiffness).
 - lateral bump stops (car body - bogie, at the secondary height over the bogie centre):
@@ -177,11 +179,25 @@ class BuiltTrain:
 
 
 def _spring(mbs, b0, p0, b1, p1, k, c, offset) -> int:  # noqa: ANN001
+    """A suspension spring-damper (x, y, z) between two body points, moment-consistent.
+
+    ``ObjectConnectorRigidBodySpringDamper`` with the intrinsic (mid-frame) formulation and
+    only translational stiffness and damping: unlike a Cartesian spring-damper, which applies
+    equal and opposite forces at its two (shifted) end points and drops their couple, it keeps
+    the coach's moment balance when a spring carrying the vertical load P is sheared by d
+    (the P d couple; about 9 % of the overturning moment under the paper's gust).
+    """
     m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=b0, localPosition=list(map(float, p0))))
     m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=b1, localPosition=list(map(float, p1))))
-    return mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
-        markerNumbers=[m0, m1], stiffness=list(map(float, k)), damping=list(map(float, c)),
-        offset=list(map(float, offset))))
+    kk = np.zeros((6, 6))
+    dd = np.zeros((6, 6))
+    kk[:3, :3] = np.diag(np.asarray(k, dtype=float))
+    dd[:3, :3] = np.diag(np.asarray(c, dtype=float))
+    off = np.zeros(6)
+    off[:3] = np.asarray(offset, dtype=float)
+    return mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(
+        markerNumbers=[m0, m1], stiffness=kk, damping=dd, offset=off.tolist(),
+        useIntrinsicFormulation=True))
 
 
 def build_train(mbs: exu.MainSystem, vehicle: RailVehicle, n_coaches: int = 1,
