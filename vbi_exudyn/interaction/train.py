@@ -138,6 +138,13 @@ class WheelsetRun:
 UNILATERAL_NEWTON_RTOL = 1.0e-6
 
 
+#: Generalized-alpha rho_inf of the coach with exact constraints: the multipliers ring after
+#: the kink of the deflected rails at a bridge end (measured at the abutment of rail_32_40_32:
+#: 33-184 kN against 109 kN static with 0.8, 84-134 kN with 0.5); at 1 ms and 5 Hz the
+#: numerical damping of the physical modes stays negligible.
+EXACT_SPECTRAL_RADIUS = 0.5
+
+
 def _newton_options(constraint: str) -> dict[str, float]:
     """Solver options that depend on the contact form."""
     return ({"newton_relative_tolerance": UNILATERAL_NEWTON_RTOL}
@@ -373,7 +380,7 @@ def build_train_system(
     initial_lateral_m: float = 0.0,
     f_max_hz: float = 30.0,
     irregularity: dict[str, Any] | None = None,
-    spectral_radius: float = 0.8,
+    spectral_radius: float | None = None,
     contact_law: Any = None,
     tangential: str | None = None,
     constraint: str | None = None,
@@ -561,6 +568,8 @@ def build_train_system(
                 outputVariableType=ov))
     mbs.Assemble()
     ltg.extend(np.asarray(mbs.systemData.GetObjectLTGAE(o), dtype=int) for o in exact_objs)
+    if spectral_radius is None:
+        spectral_radius = EXACT_SPECTRAL_RADIUS if form == "exact" else 0.8
     opts = SolverOptions(time_step_s=h, spectral_radius=spectral_radius,
                          **_newton_options(form))
     settings = make_settings(h, n_steps * h, opts,
@@ -587,7 +596,7 @@ def simulate_train(
     initial_lateral_m: float = 0.0,
     f_max_hz: float = 30.0,
     irregularity: dict[str, Any] | None = None,
-    spectral_radius: float = 0.8,
+    spectral_radius: float | None = None,
     deck_points: int = 105,
     contact_law: Any = None,
     tangential: str | None = None,
@@ -616,8 +625,9 @@ def simulate_train(
     irregularity : dict, optional
         ``{"vertical": (seed, iso_class), "lateral": (seed, iso_class)}``: seeded track
         irregularities from :func:`vbi_exudyn.road.generate_profile` (ISO 8608 class letters).
-    spectral_radius : float
-        Generalized-alpha rho_inf (0.8 with the tabulated constraints).
+    spectral_radius : float, optional
+        Generalized-alpha rho_inf; default 0.8 (tabulated constraints), with exact constraints
+        :data:`EXACT_SPECTRAL_RADIUS` (0.5).
     deck_points : int
         Points along the deck at which deflection and acceleration are evaluated.
     contact_law : ConicalLaw or TableLaw, optional
