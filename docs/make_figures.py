@@ -128,6 +128,8 @@ def rail() -> None:
 
 def train() -> None:
     vbi("train-cross", "--compare", "unilateral", "--plot", str(OUT / "fig19_train.png"))
+    # a gust this coach carries (below its 43.5 kN limit for dQ/Q0 = 0.9)
+    vbi("train-cross", "--gust-force", "40000", "--plot", str(OUT / "fig19_train_40kN.png"))
 
 
 FIGURES = {"bridge_modes": bridge_modes, "crossings": crossings, "studies": studies,

@@ -97,7 +97,7 @@ def test_rigid_lower_bound_and_dynamic_amplification(slow_gust, short_runs, coac
     t_hold = slow_gust["start_s"] + slow_gust["rise_s"]
     qs = roll_moment_balance(ds, coach, height_above_rail_m=H_F, window_s=(t_hold, t_hold + 2.5))
     rigid = rigid_unloading(40e3, H_F, coach)                        # 0.341
-    assert rigid < qs["max_wheel_unloading"] < 1.5 * rigid            # measured 0.40
+    assert rigid < qs["max_wheel_unloading"] < 1.5 * rigid            # measured 0.45
     # the paper's 0.15 s ramp at 30 kN unloads more than the slow 40 kN
     fast = short_runs[30e3]
     assert fast["max_wheel_unloading"] > qs["max_wheel_unloading"]
@@ -157,8 +157,8 @@ def test_characteristic_force_rigid_track(height, coach):
     """The search brackets dQ/Q0 = 0.9 to 1 kN; the force lies below the rigid-vehicle
     quasi-static estimate 0.9 W e0 / h_F (dynamic amplification and suspension shift).
 
-    Measured (500 N tolerance): 46.4 kN at 2.8 m, 82.2 kN at 1.0 m (0.15 s ramps, 0.6 s
-    hold, 200 km/h); 10-12 runs of ~5 s each.
+    Measured (500 N tolerance): 43.5 kN at 2.8 m, 66.2 kN at 1.8 m, 76.5 kN at 1.0 m
+    (0.15 s ramps, 0.6 s hold, 200 km/h); 8-11 runs of ~4 s each.
     """
     r = characteristic_gust_force(limit=0.9, height_above_rail_m=height, vehicle=coach,
                                   bridge=None, tolerance_n=1000.0)

@@ -811,13 +811,21 @@ def paper_scenario(vehicle: Any = "manchester_coach", *, n_coaches: int = 1,
                           end_time_s=end_time_s, start_x_m=start_x_m, gust=g, **kwargs)
 
 
-def _dominant_frequency_hz(t: np.ndarray, y: np.ndarray) -> float:
-    """Frequency [Hz] of the largest spectral peak of ``y`` (mean removed, Hann window)."""
+#: Lower edge [Hz] of the band in which the wheelsets' hunting frequency is sought: above the
+#: car-body sway and roll modes of a coach (0.6-1.2 Hz), which otherwise dominate a wheelset's
+#: lateral spectrum after a gust; the kinematic frequency at 200 km/h is ~3.4 Hz.
+HUNTING_BAND_MIN_HZ = 1.5
+
+
+def _dominant_frequency_hz(t: np.ndarray, y: np.ndarray, f_min_hz: float = 0.0) -> float:
+    """Frequency [Hz] of the largest spectral peak of ``y`` above ``f_min_hz`` (mean removed,
+    Hann window, 8x zero padding); NaN for fewer than 8 samples."""
     if t.size < 8:
         return float("nan")
     yy = (y - y.mean()) * np.hanning(y.size)
     spec = np.abs(np.fft.rfft(yy, n=8 * y.size))
     f = np.fft.rfftfreq(8 * y.size, d=float(t[1] - t[0]))
+    spec[f <= f_min_hz] = 0.0
     spec[0] = 0.0
     return float(f[int(np.argmax(spec))])
 
@@ -825,7 +833,10 @@ def _dominant_frequency_hz(t: np.ndarray, y: np.ndarray) -> float:
 def train_summary(ds: Any) -> dict[str, Any]:
     """The headline numbers of a run (the ``--json`` output of ``vbi train-cross``).
 
-    Besides the maxima: ``nadal_limit`` (Nadal's flange-climb Y/Q from the table's largest
+    Besides the maxima: ``hunting_frequency_hz`` (the largest spectral peak of the front
+    wheelset's lateral motion above :data:`HUNTING_BAND_MIN_HZ`; the peak over the whole
+    band, usually the car-body sway, is ``wheelset_dominant_frequency_hz``), ``nadal_limit``
+    (Nadal's flange-climb Y/Q from the table's largest
     contact angle and the track friction), ``max_y_over_q`` over the wheels carrying at least
     10 % of the static wheel load, ``min_wheel_load_n`` and ``max_wheel_unloading``
     (dQ/Q0; >= 1 means a lifting wheel, ``wheel_lift``: the bilateral z(y), theta(y)
@@ -847,7 +858,8 @@ def train_summary(ds: Any) -> dict[str, Any]:
         "max_carbody_roll_rad": float(np.abs(ds["carbody_roll_rad"].values).max()),
         "max_wheelset_lateral_m": float(np.abs(yw).max()),
         "max_wheelset_yaw_rad": float(np.abs(ds["wheelset_yaw_rad"].values).max()),
-        "hunting_frequency_hz": _dominant_frequency_hz(t, yw[:, 0]),
+        "hunting_frequency_hz": _dominant_frequency_hz(t, yw[:, 0], HUNTING_BAND_MIN_HZ),
+        "wheelset_dominant_frequency_hz": _dominant_frequency_hz(t, yw[:, 0]),
         "max_y_over_q": _max_y_over_q(ds),
         "max_bump_stop_force_n": float(np.abs(ds["bump_stop_force_n"].values).max()),
         "max_deck_acceleration_m_s2": float(np.abs(ds["deck_acceleration_m_s2"].values).max())
