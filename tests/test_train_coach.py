@@ -206,3 +206,18 @@ def test_exact_constraints_say_why_they_fail_when_a_wheel_lifts():
 
     with pytest.raises(SolverError, match="pulling wheel.*unilateral"):
         paper_scenario(constraint="exact", end_time_s=1.5)
+
+
+def test_train_plot_shows_every_coach(tmp_path):
+    """Two coaches on rigid track, 0.3 s: the couplers carry the first coach's gust to the
+    second (a lateral response of the second car body), and the plot draws a car-body line
+    and a front-wheelset line per coach."""
+    gust = Gust(force_n=4.0e4, start_s=0.05, rise_s=0.15, hold_s=0.6)
+    ds = simulate_train(n_coaches=2, bridge=None, end_time_s=0.3, gust=gust)
+    y = np.abs(ds["carbody_lateral_m"].values).max(axis=0)
+    assert y[0] > 1e-3 and 0.0 < y[1] < y[0]
+    from vbi_exudyn.interaction.train import plot_fig19
+
+    fig = plot_fig19(ds, str(tmp_path / "train.png"))
+    assert (tmp_path / "train.png").stat().st_size > 0
+    assert len(fig.axes[0].get_lines()) == 2 and len(fig.axes[1].get_lines()) == 2

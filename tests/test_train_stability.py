@@ -272,4 +272,6 @@ def test_eigen_vs_time_domain_bisection(crit, cone):
     8 runs, 69 s)."""
     td = critical_speed(COACH, low_m_s=30.0, high_m_s=150.0, tolerance_m_s=2.0,
                         contact_law=cone, tangential="linear")
+    print(f"bisection {td['critical_speed_m_s']:.2f} m/s in {td['bracket_m_s']}, "
+          f"eigen {crit['critical_speed_m_s']:.2f} m/s")
     assert td["critical_speed_m_s"] == pytest.approx(crit["critical_speed_m_s"], rel=0.03)

@@ -966,7 +966,9 @@ def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: in
     The part of a run the model no longer describes (:func:`train_summary`'s
     ``valid_until_s``: a wheel the bilateral contact holds down, or a derailment) is shaded;
     ``compare`` overlays a second run of the same case (e.g. the one-sided contact), with
-    ``labels`` for the two runs. Returns the matplotlib figure (saved to ``path`` when given).
+    ``labels`` for the two runs. A train without ``compare`` shows every coach's car body
+    and front wheelset (``coach`` and ``wheelset`` in bold). Returns the matplotlib figure
+    (saved to ``path`` when given).
     """
     import matplotlib
 
@@ -983,8 +985,18 @@ def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: in
         s = train_summary(r)
         col = f"C{k}"
         axes[0].plot(t, 1e3 * r["carbody_lateral_m"].values[:, coach], color=col,
-                     label=labels[k])
+                     label=labels[k] if compare is not None else f"coach {coach}")
         axes[1].plot(t, 1e3 * r["wheelset_lateral_m"].values[:, wheelset], color=col)
+        if compare is None and r.sizes["coach"] > 1:
+            # a train: every other coach's car body and its front wheelset, thinner
+            n_per = r.sizes["wheelset"] // r.sizes["coach"]
+            for c in range(r.sizes["coach"]):
+                if c == coach:
+                    continue
+                axes[0].plot(t, 1e3 * r["carbody_lateral_m"].values[:, c], color=f"C{c + 1}",
+                             lw=0.9, label=f"coach {c}")
+                axes[1].plot(t, 1e3 * r["wheelset_lateral_m"].values[:, c * n_per],
+                             color=f"C{c + 1}", lw=0.9)
         marks = []
         lift = s["wheel_lift_onset_s"]
         if s["constraint"] != "unilateral" and np.isfinite(lift):
@@ -1011,7 +1023,7 @@ def plot_fig19(ds: Any, path: str | None = None, *, wheelset: int = 0, coach: in
         ax2.set_ylabel("gust [kN]", color="0.4")
     axes[1].set_ylabel(f"wheelset {wheelset} lateral [mm]")
     axes[1].set_xlabel("time [s]")
-    if compare is not None:
+    if compare is not None or ds.sizes["coach"] > 1:
         axes[0].legend(fontsize=7, loc="upper left")
     fig.suptitle(f"{ds.attrs['n_coaches']} coach(es) at {3.6 * ds.attrs['speed_m_s']:.0f} km/h "
                  f"over {ds.attrs['bridge']} (cf. paper Fig. 19)", fontsize=10)
