@@ -245,7 +245,7 @@ def test_paper_scenario_unilateral_lifts_and_derails():
 @pytest.mark.slow
 def test_paper_scenario_unilateral_converges_in_time_step():
     """Halving the step (0.5 ms) moves the derailment by less than 2 ms and the wheel-lift
-    time by less than 10 ms (measured: 1.8775 against 1.877 s; 0.830 against 0.830 s)."""
+    time by less than 10 ms (measured: 1.950 against 1.950 s; 0.908 against 0.908 s)."""
     a = train_summary(paper_scenario(constraint="unilateral"))
     b = train_summary(paper_scenario(constraint="unilateral", time_step_s=5.0e-4))
     assert abs(a["derailment_time_s"] - b["derailment_time_s"]) < 2e-3
