@@ -72,8 +72,8 @@ def test_roll_moment_balance_quasi_static(slow_gust, coach):
 
     The suspensions carry the couple of their sheared, loaded springs (P d). At 40 kN,
     averaged over the hold: 1.2 % without the d'Alembert terms (the coach keeps a small sway),
-    3e-4 with them (limits 2 % and 0.5 %); instant by instant with them 2 % (the bogie roll is
-    not recorded).
+    3e-4 with them (limits 2 % and 0.5 %); instant by instant with them (car body, bogies
+    incl. their roll, wheelsets) at most 8.6e-4 (limit 0.5 %).
     """
     ds = slow_gust["dataset"]
     t_hold = slow_gust["start_s"] + slow_gust["rise_s"]
@@ -89,7 +89,7 @@ def test_roll_moment_balance_quasi_static(slow_gust, coach):
     # instant by instant, with the d'Alembert terms, during the ramp and the hold
     for t in (1.0, 2.0, 2.7, 3.5, 4.5):
         b = roll_moment_balance(ds, coach, height_above_rail_m=H_F, window_s=(t, t + 2e-3))
-        assert abs(b["residual"]) < 0.02, (t, b)
+        assert abs(b["residual"]) < 0.005, (t, b)
 
 
 def test_rigid_lower_bound_and_dynamic_amplification(slow_gust, short_runs, coach):

@@ -353,7 +353,8 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
     - ``y_i``: lateral CG displacements of car body, bogies and wheelsets [m];
     - ``dH/dt = sum_i m_i (y_i z_i'' - z_i y_i'') + I_xx phi''`` of the car body, bogies and
       wheelsets (``inertia=True``; accelerations by central differences of the recorded
-      displacements; the bogie and wheelset roll inertia, ~3 % of the car body's, neglected).
+      displacements; the bogie roll inertia is included when the run records ``bogie_roll_rad``;
+      the wheelset roll, which follows theta(y) (mrad), is not recorded and neglected).
       With ``inertia=False`` the balance is the quasi-static one.
 
     Returns
@@ -414,6 +415,8 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
             dyn += m * (yy * acc(f"{name}_vertical_m")[:, cut]
                         - zz * acc(f"{name}_lateral_m")[:, cut]).sum(axis=1)
         dyn += veh.carbody.inertia_kg_m2[0] * acc("carbody_roll_rad")[:, 0]
+        if "bogie_roll_rad" in ds:
+            dyn += veh.bogie.inertia_kg_m2[0] * acc("bogie_roll_rad").sum(axis=1)
     q0 = float(ds.attrs["static_wheel_load_n"])
     m_c = float(contact.mean())
     rhs = float((gust + grav + dyn).mean())

@@ -739,6 +739,7 @@ def _results(veh, train, contacts, modal, length, rec, t, bridge_node, gust, sta
         "carbody_yaw_rad": (("time", "coach"), cb[..., 5]),
         "bogie_lateral_m": (("time", "bogie"), bg[..., 1]),
         "bogie_vertical_m": (("time", "bogie"), bg[..., 2]),
+        "bogie_roll_rad": (("time", "bogie"), bg[..., 3]),
         "wheelset_lateral_m": (("time", "wheelset"), qw[..., 1]),
         "wheelset_vertical_m": (("time", "wheelset"), qw[..., 2]),
         "wheelset_yaw_rad": (("time", "wheelset"), qw[..., 5]),
