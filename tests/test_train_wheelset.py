@@ -107,3 +107,10 @@ def test_bad_input_names_parameter():
         simulate_wheelset(ConicalLaw(0.1), speed_m_s=-1.0)
     with pytest.raises(InputError, match="conicity"):
         ConicalLaw(0.0)
+
+
+def test_conical_law_refuses_a_shift_beyond_the_cone():
+    """|lambda y / e| >= 1 has no roll angle: a clear error naming the shift and the range
+    (not a NaN from arcsin)."""
+    with pytest.raises(InputError, match=r"lateral shift \|y\| = 5 m is beyond the cone's range"):
+        ConicalLaw(0.18, 0.46, 0.75).evaluate(np.array([0.0, 5.0]))

@@ -226,6 +226,10 @@ class ConicalLaw:
         d = np.zeros_like(v)
         d2 = np.zeros_like(v)
         s = lam * y / e
+        if not np.all(np.abs(s) < 1.0):
+            bad = float(np.max(np.abs(np.nan_to_num(y, nan=np.inf))))
+            raise InputError(f"lateral shift |y| = {bad:.6g} m is beyond the cone's range "
+                             f"e / lambda = {e / lam:.6g} m (the wheelset has run off the cone)")
         th = np.arcsin(s)
         c = np.sqrt(1.0 - s * s)
         dth = (lam / e) / c
