@@ -193,8 +193,8 @@ def _lateral_momentum_error(ds):
 
 def test_gust_lifts_windward_wheels_without_pulling():
     """The paper's gust (98.1 kN, 1 m above the CG) on rigid track, 0.8 s: the windward
-    (right) wheels lift (measured from t = 0.498 s), no wheel load is negative (the bilateral
-    form gives -338 kN in the paper scenario), a lifted wheel carries no load and no creep
+    (right) wheels lift (measured from t = 0.493 s), no wheel load is negative (the bilateral
+    form gives -306 kN in the paper scenario), a lifted wheel carries no load and no creep
     force, and the lateral momentum balance against the impulse of gust + sum Y closes to
     2 % (measured 0.2 %): the reported forces are those the dynamics apply."""
     from vbi_exudyn.interaction.train import Gust
