@@ -54,6 +54,7 @@ def _vehicle_with_gust(name: str, force_n: float | None, height_m: float | None)
     from dataclasses import replace
 
     from ..errors import InputError
+    from ..interaction.crosswind import gust_offset_m
     from ..vehicles.rail_vehicle import RailVehicle
 
     veh = RailVehicle.from_model(name)
@@ -66,7 +67,7 @@ def _vehicle_with_gust(name: str, force_n: float | None, height_m: float | None)
         if not height_m > 0.0:
             raise InputError(f"--gust-height must be > 0 m above the rail, got {height_m!r}")
         x, y, _ = gs.point_m
-        gs = replace(gs, point_m=(x, y, float(height_m) - veh.carbody.height_m))
+        gs = replace(gs, point_m=(x, y, gust_offset_m(veh, float(height_m))[2]))
     return replace(veh, gust=gs)
 
 

@@ -56,7 +56,7 @@ EN14067_UNLOADING_LIMIT = 0.9
 def _vehicle(vehicle: Any) -> Any:
     from ..vehicles.rail_vehicle import RailVehicle
 
-    return vehicle if isinstance(vehicle, RailVehicle) else RailVehicle.from_model(vehicle)
+    return RailVehicle.resolve(vehicle)
 
 
 def gust_offset_m(vehicle: Any, height_above_rail_m: float) -> tuple[float, float, float]:
@@ -71,11 +71,9 @@ def gust_offset_m(vehicle: Any, height_above_rail_m: float) -> tuple[float, floa
 
 
 def _contact_semi_distance_m(veh: Any) -> float:
-    from .train import track_law
+    from .train import vehicle_law
 
-    ck = veh.contact
-    return float(track_law(veh.track, ck.table_smoothing_m,
-                           ck.table_half_range_m).contact_semi_distance_m)
+    return float(vehicle_law(veh).contact_semi_distance_m)
 
 
 def rigid_unloading(force_n: float, height_above_rail_m: float,
@@ -329,13 +327,6 @@ def characteristic_gust_force(
     }
 
 
-def _table(veh: Any) -> Any:
-    from .train import track_law
-
-    ck = veh.contact
-    return track_law(veh.track, ck.table_smoothing_m, ck.table_half_range_m)
-
-
 def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
                         height_above_rail_m: float, window_s: tuple[float, float],
                         inertia: bool = True) -> dict[str, float]:
@@ -377,7 +368,9 @@ def roll_moment_balance(ds: Any, vehicle: Any = "manchester_coach", *,
         raise InputError(f"window_s = {window_s} s holds no time step of the run "
                          f"(0 ... {t[-1]} s)")
     g = veh.gravity_m_s2
-    law = _table(veh)
+    from .train import vehicle_law
+
+    law = vehicle_law(veh)
     q = ds["wheel_load_q_n"].values[sel]                # (t, ws, side)
     yq = ds["lateral_force_y_n"].values[sel]
     yw_all = ds["wheelset_lateral_m"].values

@@ -159,7 +159,7 @@ def simulate_ride(
     unilateral : bool
         Tyres may lift off.
     """
-    veh = vehicle if isinstance(vehicle, RoadVehicle) else RoadVehicle.from_model(vehicle)
+    veh = RoadVehicle.resolve(vehicle)
     v = require_positive("speed_m_s", speed_m_s, "m/s")
     length = require_positive("length_m", length_m, "m")
     if imposition not in MODES:
@@ -221,7 +221,7 @@ def ride_prediction(
     from ..road.iso8608 import RoadSpectrum
     from ..road.spectral import LinearVehicle, body_acceleration_rms
 
-    veh = vehicle if isinstance(vehicle, RoadVehicle) else RoadVehicle.from_model(vehicle)
+    veh = RoadVehicle.resolve(vehicle)
     lm = veh.linear_model()
     idx = {(c, k): j for j, (c, k) in enumerate(zip(lm.dof_carriers, lm.dof_kinds))}
     wx, wy = _wheel_geometry(veh)

@@ -105,7 +105,7 @@ def run_crossing(
     unilateral : bool
         Tyres may lift off.
     """
-    veh = vehicle if isinstance(vehicle, RoadVehicle) else RoadVehicle.from_model(vehicle)
+    veh = RoadVehicle.resolve(vehicle)
     modal = modal_model(bridge, mesh=mesh, n_modes=n_modes, f_max_hz=f_max_hz,
                         damping_ratio=damping_ratio)
     road = None

@@ -180,7 +180,8 @@ def solve_dynamic(mbs: exu.MainSystem, settings: exu.SimulationSettings,
     accept_stop : callable, optional
         Called when the solve ended early without an exception (a pre-step user function
         returned False); if it returns True the early end is accepted and the statistics
-        count the steps done (``reached_time_s`` < ``end_time_s``).
+        count the steps completed before the refused one (``reached_time_s`` is the end of
+        the last completed step, < ``end_time_s``).
 
     Raises
     ------
@@ -207,12 +208,13 @@ def solve_dynamic(mbs: exu.MainSystem, settings: exu.SimulationSettings,
         if failed is not None:
             msg += f" ({type(failed).__name__}: {failed})"
         raise SolverError(msg) from failed
+    # a refusing pre-step function is called with the time of the step it refuses
+    done = int(round(reached / h)) - 1 if accepted else 0
     stats = SolveStats(
-        n_steps=(int(round(reached / h)) if accepted
-                 else int(settings.timeIntegration.numberOfSteps)),
+        n_steps=(done if accepted else int(settings.timeIntegration.numberOfSteps)),
         time_step_s=h,
         end_time_s=end,
-        reached_time_s=reached,
+        reached_time_s=done * h if accepted else reached,
         newton_iterations=int(solver.it.newtonStepsCount) if solver is not None else -1,
         jacobian_updates=int(solver.it.newtonJacobiCount) if solver is not None else -1,
         wall_s=wall,

@@ -56,6 +56,7 @@ import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from ..errors import InputError, SolverError, require_positive
+from .train import vehicle_law
 
 __all__ = [
     "LinearCoach",
@@ -186,14 +187,7 @@ class CoachModes:
 def _vehicle(vehicle: Any) -> Any:
     from ..vehicles.rail_vehicle import RailVehicle
 
-    return vehicle if isinstance(vehicle, RailVehicle) else RailVehicle.from_model(vehicle)
-
-
-def _track_law(veh: Any) -> Any:
-    from .train import track_law
-
-    ck = veh.contact
-    return track_law(veh.track, ck.table_smoothing_m, ck.table_half_range_m)
+    return RailVehicle.resolve(vehicle)
 
 
 def coach_conicity(vehicle: Any = "manchester_coach", amplitude_m: float = 3.0e-3) -> float:
@@ -203,7 +197,7 @@ def coach_conicity(vehicle: Any = "manchester_coach", amplitude_m: float = 3.0e-
     (:func:`~vbi_exudyn.rail.geometry.equivalent_conicity`).
     """
     amp = require_positive("amplitude_m", amplitude_m, "m")
-    law = _track_law(_vehicle(vehicle))
+    law = vehicle_law(_vehicle(vehicle))
     lo, hi = law.table.y_range_m
     if amp >= min(-lo, hi):
         raise InputError(f"amplitude_m must be below the contact table's half range "
@@ -222,7 +216,7 @@ def coach_cone(vehicle: Any = "manchester_coach", *, conicity: float | None = No
     from .wheel_rail import ConicalLaw
 
     veh = _vehicle(vehicle)
-    law = _track_law(veh)
+    law = vehicle_law(veh)
     lam = (coach_conicity(veh, amplitude_m) if conicity is None
            else require_positive("conicity", conicity, "-"))
     return ConicalLaw(lam, law.centred_rolling_radius_m, law.contact_semi_distance_m)

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import functools
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import exudyn as exu
@@ -39,6 +39,7 @@ __all__ = [
     "WheelsetRun",
     "wheelset_parameters",
     "track_law",
+    "vehicle_law",
     "simulate_wheelset",
     "oscillation_wavelength",
     "Gust",
@@ -69,6 +70,16 @@ def track_law(track: str = "standard_track", smoothing_m: float = 3e-4,
     tab = contact_table(load_track(track), y_max_m=half_range_m, step_m=step_m,
                         smoothing_m=smoothing_m)
     return TableLaw(tab)
+
+
+def vehicle_law(vehicle: Any) -> TableLaw:
+    """The contact law of a rail vehicle: its track's table with the vehicle file's
+    ``[contact]`` smoothing and range (cached, see :func:`track_law`)."""
+    from ..vehicles.rail_vehicle import RailVehicle
+
+    veh = RailVehicle.resolve(vehicle)
+    ck = veh.contact
+    return track_law(veh.track, ck.table_smoothing_m, ck.table_half_range_m)
 
 
 def wheelset_parameters(track: str = "standard_track", **overrides: Any) -> WheelRailParameters:
@@ -358,7 +369,6 @@ class TrainSystem:
     law: Any
     params: WheelRailParameters
     constraint: str
-    y_irr_m: np.ndarray
     speed_m_s: float
     settings: Any
     build_wall_s: float
@@ -393,7 +403,7 @@ def build_train_system(
     from ..vehicles.rail_builder import build_train
     from ..vehicles.rail_vehicle import RailVehicle
 
-    veh = vehicle if isinstance(vehicle, RailVehicle) else RailVehicle.from_model(vehicle)
+    veh = RailVehicle.resolve(vehicle)
     v = require_positive("speed_m_s", speed_m_s, "m/s")
     h = require_positive("time_step_s", time_step_s, "s")
     t_end = require_positive("end_time_s", end_time_s, "s")
@@ -403,8 +413,7 @@ def build_train_system(
     form = ck.constraint if constraint is None else constraint
     if form not in ("penalty", "exact", "unilateral"):
         raise InputError(f"constraint must be 'penalty', 'exact' or 'unilateral', got {form!r}")
-    law = contact_law if contact_law is not None else track_law(
-        veh.track, ck.table_smoothing_m, ck.table_half_range_m)
+    law = contact_law if contact_law is not None else vehicle_law(veh)
     params = wheelset_parameters(
         veh.track, penalty_kz_n_m=ck.penalty_kz_n_m, penalty_ktheta_nm_rad=ck.penalty_ktheta_nm_rad,
         penalty_cz_n_s_m=ck.penalty_cz_n_s_m, penalty_ctheta_nm_s_rad=ck.penalty_ctheta_nm_s_rad,
@@ -579,7 +588,7 @@ def build_train_system(
     return TrainSystem(vehicle=veh, system_container=sc, mbs=mbs, train=train,
                        contacts=contacts, sensors=sens, time_s=t, modal=modal, length_m=length,
                        bridge_node=bridge_node, law=law, params=params, constraint=form,
-                       y_irr_m=yi, speed_m_s=v, settings=settings, build_wall_s=build_wall,
+                       speed_m_s=v, settings=settings, build_wall_s=build_wall,
                        derailment=watch, reactions=reactions, exact_ae_indices=ltg)
 
 
@@ -657,7 +666,8 @@ def simulate_train(
     veh, mbs, train, contacts, sens, t = (ts.vehicle, ts.mbs, ts.train, ts.contacts,
                                           ts.sensors, ts.time_s)
     modal, length, bridge_node = ts.modal, ts.length_m, ts.bridge_node
-    law, params, form, yi, v = ts.law, ts.params, ts.constraint, ts.y_irr_m, ts.speed_m_s
+    law, params, form, v = ts.law, ts.params, ts.constraint, ts.speed_m_s
+    yi = contacts.schedule.y_irr_m
     settings, build_wall = ts.settings, ts.build_wall_s
     try:
         stats = solve_dynamic(mbs, settings, accept_stop=lambda: ts.derailment["derailed"])
@@ -669,12 +679,8 @@ def simulate_train(
                               "constraint='unilateral' (or 'penalty' to continue past it)"
                               ) from exc
         raise
-    n_rec = t.size
-    if ts.derailment["derailed"]:
-        n_rec = int(round(ts.derailment["time_s"] / time_step_s)) + 1
-        t, yi = t[:n_rec], yi[:n_rec]
-        # the solver stopped in the pre-step of the next step: n_rec - 1 steps were done
-        stats = replace(stats, n_steps=n_rec - 1)
+    n_rec = stats.n_steps + 1   # fewer when the run ended at a derailment
+    t, yi = t[:n_rec], yi[:n_rec]
     if ts.reactions is not None:  # the last step's multipliers (no pre-step follows it)
         ae = np.asarray(mbs.systemData.GetAECoordinates())
         for i, idx in enumerate(ts.exact_ae_indices):
@@ -797,7 +803,7 @@ def paper_scenario(vehicle: Any = "manchester_coach", *, n_coaches: int = 1,
     """
     from ..vehicles.rail_vehicle import RailVehicle
 
-    veh = vehicle if isinstance(vehicle, RailVehicle) else RailVehicle.from_model(vehicle)
+    veh = RailVehicle.resolve(vehicle)
     g = None
     if gust:
         span = veh.bogie_pivot_distance_m + veh.bogie_wheelbase_m

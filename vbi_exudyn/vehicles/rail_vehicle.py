@@ -184,6 +184,11 @@ class RailVehicle:
         return {"secondary_n": sec, "primary_n": pri, "wheelset_n": ws, "wheel_n": 0.5 * ws}
 
     @classmethod
+    def resolve(cls, vehicle: RailVehicle | str | Path) -> RailVehicle:
+        """``vehicle`` itself if it is a :class:`RailVehicle`, else :meth:`from_model` of it."""
+        return vehicle if isinstance(vehicle, cls) else cls.from_model(vehicle)
+
+    @classmethod
     def from_model(cls, name_or_path: str | Path = "manchester_coach") -> RailVehicle:
         """Read a rail-vehicle model file (name in ``models/vehicles`` or a path)."""
         data, path = load_model(name_or_path, "vehicles")

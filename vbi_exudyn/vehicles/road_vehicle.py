@@ -531,6 +531,11 @@ class RoadVehicle:
 
     # ----------------------------------------------------------- construction
     @classmethod
+    def resolve(cls, vehicle: RoadVehicle | str | Path) -> RoadVehicle:
+        """``vehicle`` itself if it is a :class:`RoadVehicle`, else :meth:`from_model` of it."""
+        return vehicle if isinstance(vehicle, cls) else cls.from_model(vehicle)
+
+    @classmethod
     def from_model(cls, name_or_path: str | Path) -> RoadVehicle:
         """Read a shipped model (``"h20_44"``, ``"yang_yau_vehicle"``) or a TOML path."""
         data, path = load_model(name_or_path, kinds=("vehicles", "benchmarks"))
