@@ -118,6 +118,37 @@ def test_interrupt_then_resume_in_process(tmp_path):
     assert np.isfinite(res.dataset["daf"].sel(roughness="B").values).all()
 
 
+def test_ctrl_c_during_a_part_write_completes_the_part_then_interrupts(tmp_path, monkeypatch):
+    """A SIGINT delivered while a part is being written (the window that left a
+    ``.tmp`` behind in CI) is held until the part is on disk, then raised."""
+    from vbi_exudyn.studies import store as store_mod
+
+    f = tmp_path / "fast.toml"
+    f.write_text(FAST_STUDY)
+    st = load_study(f)
+    out = tmp_path / "fast.nc"
+    real_savez = np.savez
+    calls = []
+
+    def savez_then_ctrl_c(fh, **arrays):
+        calls.append(1)
+        if len(calls) == 3:
+            os.kill(os.getpid(), signal.SIGINT)  # handled at the next bytecode
+            time.sleep(0.01)
+        real_savez(fh, **arrays)
+
+    monkeypatch.setattr(store_mod.np, "savez", savez_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        run_study(st, executor="serial", out=out, progress=False)
+    parts = parts_dir_for(out)
+    assert len(list(parts.glob("*.npz"))) == 3  # the interrupted write finished
+    assert not list(parts.glob(".*.tmp"))
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    monkeypatch.setattr(store_mod.np, "savez", real_savez)
+    res = run_study(st, executor="serial", out=out, progress=False)
+    assert res.n_reused == 3
+
+
 def test_more_samples_and_speeds_compute_only_the_new_runs(tmp_path):
     f = tmp_path / "fast.toml"
     f.write_text(FAST_STUDY)

@@ -3,8 +3,9 @@
 Parts
 -----
 Each finished run is written as it completes to ``<out>.parts/<run_id>.npz``
-(written to a temporary file in the same folder, then ``os.replace``-d, so a
-part is either complete or absent, also after Ctrl-C). A part holds the run's
+(written to a temporary file in the same folder, then ``os.replace``-d, with
+Ctrl-C held back until the part is on disk, so a part is either complete or
+absent and no temporary file is left behind, also after Ctrl-C). A part holds the run's
 outputs (float64) and a JSON ``meta`` record (run id, case labels, samples, error
 message and traceback). A re-run of the same study reuses the parts whose
 ``run_id`` matches (same task and version, parameters, seed and kept outputs),
@@ -30,8 +31,10 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import signal
 import tempfile
-from collections.abc import Iterable, Mapping
+import threading
+from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +72,42 @@ def parts_dir_for(out: str | Path) -> Path:
     return out.with_name(out.name + ".parts")
 
 
+@contextlib.contextmanager
+def _sigint_deferred() -> Iterator[None]:
+    """Hold back Ctrl-C (SIGINT) for the block; raise ``KeyboardInterrupt`` after it.
+
+    A part write is short (milliseconds), and an interrupt between creating the
+    temporary file and the ``try`` that removes it would leave it behind. In a
+    thread other than the main one (no signal handlers there) this does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    try:
+        previous = signal.getsignal(signal.SIGINT)
+    except (ValueError, OSError):  # pragma: no cover - no signal support
+        yield
+        return
+    if previous in (signal.SIG_IGN, None):
+        yield
+        return
+    received: list[tuple[int, Any]] = []
+
+    def hold(signum: int, frame: Any) -> None:
+        received.append((signum, frame))
+
+    signal.signal(signal.SIGINT, hold)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if received:
+        if callable(previous):
+            previous(*received[0])
+        else:  # SIG_DFL: the default action ends the process
+            raise KeyboardInterrupt
+
+
 class PartStore:
     """The ``<out>.parts/`` folder of a study.
 
@@ -101,15 +140,17 @@ class PartStore:
         if result is not None:
             for k, v in result.items():
                 arrays[f"out__{k}"] = np.asarray(v, dtype=np.float64)
-        fd, tmp = tempfile.mkstemp(prefix=f".{run.run_id}.", suffix=".tmp", dir=self.folder)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                np.savez(fh, **arrays)
-            os.replace(tmp, self.path(run.run_id))
-        except BaseException:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
-            raise
+        with _sigint_deferred():
+            fd, tmp = tempfile.mkstemp(prefix=f".{run.run_id}.", suffix=".tmp",
+                                       dir=self.folder)
+            try:
+                with os.fdopen(fd, "wb") as fh:
+                    np.savez(fh, **arrays)
+                os.replace(tmp, self.path(run.run_id))
+            except BaseException:
+                with contextlib.suppress(OSError):
+                    os.unlink(tmp)
+                raise
         return self.path(run.run_id)
 
     def read(self, run_id: str) -> tuple[dict[str, np.ndarray] | None, str | None, dict] | None:
