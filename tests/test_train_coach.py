@@ -221,3 +221,18 @@ def test_train_plot_shows_every_coach(tmp_path):
     fig = plot_fig19(ds, str(tmp_path / "train.png"))
     assert (tmp_path / "train.png").stat().st_size > 0
     assert len(fig.axes[0].get_lines()) == 2 and len(fig.axes[1].get_lines()) == 2
+
+
+def test_hunting_frequency_is_a_peak_inside_the_band_not_the_flank_below_it():
+    """A strong 0.67 Hz sway with a weak 3.4 Hz wheelset oscillation (the paper scenario's
+    spectrum, 3 s at 1 kHz): the hunting frequency is the 3.4 Hz peak (resolution of the 8x
+    padded 3 s record: 0.04 Hz), not the sway's flank at the 1.5 Hz band edge (which the
+    former largest-value-in-band rule returned: 1.54 Hz)."""
+    from vbi_exudyn.interaction.train import HUNTING_BAND_MIN_HZ, _dominant_frequency_hz
+
+    t = np.arange(3000) * 1e-3
+    sway = 0.2 * np.sin(2 * np.pi * 0.67 * t)
+    hunt = 2e-3 * np.sin(2 * np.pi * 3.4 * t + 0.3)
+    assert _dominant_frequency_hz(t, sway + hunt, HUNTING_BAND_MIN_HZ) == pytest.approx(
+        3.4, abs=0.05)
+    assert _dominant_frequency_hz(t, sway + hunt) == pytest.approx(0.67, abs=0.05)

@@ -826,22 +826,30 @@ HUNTING_BAND_MIN_HZ = 1.5
 
 def _dominant_frequency_hz(t: np.ndarray, y: np.ndarray, f_min_hz: float = 0.0) -> float:
     """Frequency [Hz] of the largest spectral peak of ``y`` above ``f_min_hz`` (mean removed,
-    Hann window, 8x zero padding); NaN for fewer than 8 samples."""
+    Hann window, 8x zero padding); NaN for fewer than 8 samples or no peak in the band.
+
+    A peak is a local maximum of the amplitude spectrum whose lower neighbour lies above
+    ``f_min_hz``, so the flank of a stronger peak below the band (the car-body sway) is not
+    taken for a peak at the band's edge.
+    """
     if t.size < 8:
         return float("nan")
     yy = (y - y.mean()) * np.hanning(y.size)
     spec = np.abs(np.fft.rfft(yy, n=8 * y.size))
     f = np.fft.rfftfreq(8 * y.size, d=float(t[1] - t[0]))
-    spec[f <= f_min_hz] = 0.0
-    spec[0] = 0.0
-    return float(f[int(np.argmax(spec))])
+    i = np.arange(1, spec.size - 1)
+    peak = i[(spec[i] > spec[i - 1]) & (spec[i] >= spec[i + 1]) & (f[i - 1] > f_min_hz)]
+    if peak.size == 0:
+        return float("nan")
+    return float(f[peak[int(np.argmax(spec[peak]))]])
 
 
 def train_summary(ds: Any) -> dict[str, Any]:
     """The headline numbers of a run (the ``--json`` output of ``vbi train-cross``).
 
     Besides the maxima: ``hunting_frequency_hz`` (the largest spectral peak of the front
-    wheelset's lateral motion above :data:`HUNTING_BAND_MIN_HZ`; the peak over the whole
+    wheelset's lateral motion above :data:`HUNTING_BAND_MIN_HZ`, NaN if there is none; the
+    peak over the whole
     band, usually the car-body sway, is ``wheelset_dominant_frequency_hz``), ``nadal_limit``
     (Nadal's flange-climb Y/Q from the table's largest
     contact angle and the track friction), ``max_y_over_q`` over the wheels carrying at least
