@@ -153,7 +153,6 @@ def run_study(
     except KeyboardInterrupt:
         bar.close()
         if store is not None:
-            store.remove_temporaries()
             print(f"{st.name}: interrupted; {len(outcomes)} of {len(runs)} runs are kept in "
                   f"{store.folder}; run the same study with the same output to resume",
                   file=sys.stderr)
